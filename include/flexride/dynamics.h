@@ -273,6 +273,35 @@ FR_API int fr_sim_run(const fr_linsys *sys, const fr_road *road, const fr_sim_op
 /** Free an ensemble result (NULL ok). */
 FR_API void fr_sim_free(fr_sim *s);
 
+/** A Monte Carlo plan (opaque): what the profiles of one ensemble share — the
+ * integration plan (factor or modes, fr_dyn_create), the road synthesis plan,
+ * the weighting filters, the run geometry — made once by fr_sim_plan_new() and
+ * run on any range of profile indices by fr_sim_plan_run(). Planning is the
+ * costly part for short runs (modes and filters: as much as ~10 profiles of the
+ * bus at 40 km/h), so a caller that runs one case in several calls (a study
+ * adding batches until a mean converges) plans once. Read-only after creation:
+ * several threads may run one plan, or different plans, at the same time. */
+typedef struct fr_sim_plan fr_sim_plan;
+
+/** Plan the ensemble of fr_sim_run() without running it. opt is copied (its
+ * profiles are checked as in fr_sim_run, its threads and stop flag are used by
+ * every fr_sim_plan_run); sys and road must outlive the plan. *out receives
+ * the plan, owned by the caller (fr_sim_plan_free()), NULL on failure. Errors
+ * as fr_sim_run(). */
+FR_API int fr_sim_plan_new(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
+                           fr_sim_plan **out, fr_error *err);
+/** Free a plan (NULL ok); not the system or the road. */
+FR_API void fr_sim_plan_free(fr_sim_plan *p);
+/** Run profile indices first_profile .. first_profile + profiles - 1 of the
+ * plan: the result equals, bit for bit, fr_sim_run() with the plan's options
+ * and these two values (profile i is always the same road, whichever call
+ * runs it). *out receives the result, owned by the caller (fr_sim_free()),
+ * NULL on failure. Errors: FR_EINVAL (NULL arguments), FR_EINPUT (profiles
+ * < 1; a measured road with profiles != 1), FR_EINTERRUPT, FR_ENUMERIC and
+ * FR_ENOMEM as fr_sim_run(). */
+FR_API int fr_sim_plan_run(const fr_sim_plan *p, uint64_t first_profile, int profiles,
+                           fr_sim **out, fr_error *err);
+
 /** Number of profiles run. */
 FR_API int fr_sim_nprofiles(const fr_sim *s);
 /** Number of observations: the outputs of the system, in its order. */

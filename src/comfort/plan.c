@@ -8,6 +8,7 @@
 
 #include "comfort/comfort_impl.h"
 #include "core/core.h"
+#include "core/fftw_plan.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -139,8 +140,8 @@ static size_t good_size(size_t want) {
 
 void fr_comfort_workspace_free(fr_comfort_workspace *ws) {
   if (!ws) return;
-  if (ws->fwd) fftw_destroy_plan((fftw_plan)ws->fwd);
-  if (ws->inv) fftw_destroy_plan((fftw_plan)ws->inv);
+  fr__fftw_destroy((fftw_plan)ws->fwd);
+  fr__fftw_destroy((fftw_plan)ws->inv);
   if (ws->buf) fftw_free(ws->buf);
   if (ws->spec) fftw_free(ws->spec);
   fr__free(ws->hbin);
@@ -189,8 +190,8 @@ int fr_comfort_workspace_new(const fr_comfort_plan *p, size_t max_n, fr_comfort_
       fr_comfort_workspace_free(ws);
       return fr_error_set(err, FR_ENOMEM, "out of memory (FFT buffers of %zu points)", n);
     }
-    ws->fwd = fftw_plan_dft_r2c_1d((int)n, ws->buf, (fftw_complex *)ws->spec, FFTW_ESTIMATE);
-    ws->inv = fftw_plan_dft_c2r_1d((int)n, (fftw_complex *)ws->spec, ws->buf, FFTW_ESTIMATE);
+    ws->fwd = fr__fftw_plan_r2c((int)n, ws->buf, (fftw_complex *)ws->spec);
+    ws->inv = fr__fftw_plan_c2r((int)n, (fftw_complex *)ws->spec, ws->buf);
     if (!ws->fwd || !ws->inv) {
       fr_comfort_workspace_free(ws);
       return fr_error_set(err, FR_ENUMERIC, "FFTW could not plan a transform of %zu points", n);

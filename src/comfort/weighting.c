@@ -4,6 +4,7 @@
  * docs/theory/comfort.md; checks: tests/comfort/test_weighting.c. */
 #include <ctype.h>
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 #include "comfort/comfort_impl.h"
@@ -346,8 +347,7 @@ static int passes(fr_weighting w, double fs) {
   return fr__within_iso8041(w, fs, bq, nsec);
 }
 
-double fr_weighting_min_fs(fr_weighting w) {
-  if ((unsigned)w >= FR_WEIGHT_NONE) return 0.0;
+static double min_fs_search(fr_weighting w) {
   fr_weighting_params p;
   fr_weighting_params_get(w, &p);
   /* bisection between just above twice the low-pass corner (fails: bands
@@ -369,4 +369,19 @@ double fr_weighting_min_fs(fr_weighting w) {
     double r = ceil(fs / mag) * mag;
     if (passes(w, r) || fs > 50 * p.f2) return r;
   }
+}
+
+/* The search designs a cascade at each of ~20 rates (~20 ms): a pure function
+ * of the weighting, so each weighting's answer is found once per process and
+ * kept (a study plans one simulation per case, each asks). */
+static pthread_mutex_t g_min_fs_lock = PTHREAD_MUTEX_INITIALIZER;
+static double g_min_fs[FR_WEIGHT_NONE]; /* 0: not yet searched */
+
+double fr_weighting_min_fs(fr_weighting w) {
+  if ((unsigned)w >= FR_WEIGHT_NONE) return 0.0;
+  pthread_mutex_lock(&g_min_fs_lock);
+  if (g_min_fs[w] == 0.0) g_min_fs[w] = min_fs_search(w);
+  double fs = g_min_fs[w];
+  pthread_mutex_unlock(&g_min_fs_lock);
+  return fs;
 }

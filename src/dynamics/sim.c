@@ -17,6 +17,12 @@
 
 #define FR__SIM_MAX_WARNINGS 16
 
+/* Warnings of a plan, copied into each of its results. */
+typedef struct warnings {
+  int n;
+  char w[FR__SIM_MAX_WARNINGS][FR__DYN_WARNING_LEN];
+} warnings;
+
 struct fr_sim {
   int nprofiles, nobs;
   char **names;
@@ -24,8 +30,7 @@ struct fr_sim {
   double *values; /* [(metric * nobs + o) * nprofiles + p] */
   double ci_level;
   fr_sim_info info;
-  int nwarn;
-  char warn[FR__SIM_MAX_WARNINGS][FR__DYN_WARNING_LEN];
+  warnings warn;
 };
 
 const char *fr_sim_metric_name(fr_sim_metric m) {
@@ -48,16 +53,16 @@ void fr_sim_options_init(fr_sim_options *o) {
   o->ci_level = 0.95;
 }
 
-static void sim_warn(fr_sim *s, const char *fmt, ...)
+static void sim_warn(warnings *w, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
-static void sim_warn(fr_sim *s, const char *fmt, ...) {
-  if (!s || s->nwarn >= FR__SIM_MAX_WARNINGS) return;
+static void sim_warn(warnings *w, const char *fmt, ...) {
+  if (!w || w->n >= FR__SIM_MAX_WARNINGS) return;
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(s->warn[s->nwarn++], FR__DYN_WARNING_LEN, fmt, ap);
+  vsnprintf(w->w[w->n++], FR__DYN_WARNING_LEN, fmt, ap);
   va_end(ap);
 }
 
@@ -94,7 +99,7 @@ static void setup_free(setup *st) {
 }
 
 static int setup_make(const fr_linsys *sys, const fr_road *road, const fr_sim_options *o,
-                      setup *st, fr_sim *warn_to, fr_error *err) {
+                      setup *st, warnings *warn_to, fr_error *err) {
   memset(st, 0, sizeof *st);
   st->sys = sys;
   st->opt = *o;
@@ -372,23 +377,53 @@ void fr_sim_free(fr_sim *s) {
   fr__free(s);
 }
 
-static int sim_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt, fr_sim **out, fr_error *err) {
-  *out = NULL;
-  if (!sys || !road || !opt) return fr_error_set(err, FR_EINVAL, "fr_sim_run: NULL argument");
-  fr_sim *s = fr__calloc(1, sizeof *s);
-  if (!s) return fr_error_set(err, FR_ENOMEM, "out of memory (simulation)");
+struct fr_sim_plan {
   setup st;
-  int rc = setup_make(sys, road, opt, &st, s, err);
+  warnings warn;
+};
+
+static int sim_plan_new_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
+                             fr_sim_plan **out, fr_error *err) {
+  *out = NULL;
+  if (!sys || !road || !opt) return fr_error_set(err, FR_EINVAL, "fr_sim_plan_new: NULL argument");
+  fr_sim_plan *p = fr__calloc(1, sizeof *p);
+  if (!p) return fr_error_set(err, FR_ENOMEM, "out of memory (simulation plan)");
+  int rc = setup_make(sys, road, opt, &p->st, &p->warn, err);
   if (rc) {
-    setup_free(&st);
-    fr_sim_free(s);
+    setup_free(&p->st);
+    fr__free(p);
     return rc;
   }
-  int N = opt->profiles, no = st.nout;
+  *out = p;
+  return 0;
+}
+
+void fr_sim_plan_free(fr_sim_plan *p) {
+  if (!p) return;
+  setup_free(&p->st);
+  fr__free(p);
+}
+
+static int sim_plan_run_impl(const fr_sim_plan *plan, uint64_t first_profile, int N, fr_sim **out,
+                             fr_error *err) {
+  if (!out) return fr_error_set(err, FR_EINVAL, "fr_sim_plan_run: NULL argument");
+  *out = NULL;
+  if (!plan) return fr_error_set(err, FR_EINVAL, "fr_sim_plan_run: NULL argument");
+  const setup *stp = &plan->st;
+  const fr_sim_options *opt = &stp->opt;
+  if (N < 1) return fr_error_set(err, FR_EINPUT, "profiles must be at least 1 (got %d)", N);
+  if (stp->measured && N != 1)
+    return fr_error_set(err, FR_EINPUT,
+                        "the road is a measured profile: it gives one profile (got profiles = %d)",
+                        N);
+  fr_sim *s = fr__calloc(1, sizeof *s);
+  if (!s) return fr_error_set(err, FR_ENOMEM, "out of memory (simulation)");
+  int rc = 0, no = stp->nout;
   s->nprofiles = N;
   s->nobs = no;
   s->ci_level = opt->ci_level > 0 && opt->ci_level < 1 ? opt->ci_level : 0.95;
-  s->info = st.info;
+  s->info = stp->info;
+  s->warn = plan->warn;
   s->names = fr__calloc((size_t)(no > 0 ? no : 1), sizeof(char *));
   s->is_acc = fr__calloc((size_t)(no > 0 ? no : 1), sizeof(int));
   s->values = fr__calloc((size_t)FR_SIM_NMETRICS * (size_t)(no > 0 ? no : 1) * (size_t)N,
@@ -408,7 +443,7 @@ static int sim_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_
     goto done;
   }
   for (int o = 0; o < no; o++) {
-    fr_output op = fr_linsys_output(sys, o);
+    fr_output op = fr_linsys_output(stp->sys, o);
     s->names[o] = fr__strdup(op.name);
     s->is_acc[o] = op.quantity == FR_QTY_ACCELERATION;
     if (!s->names[o]) {
@@ -416,12 +451,12 @@ static int sim_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_
       goto done;
     }
   }
-  /* Workspaces are made before the parallel region: FFTW's planner is not
-   * thread-safe. */
+  /* Workspaces are made before the parallel region (their FFTW plans go
+   * through the planner lock, src/core/fftw_lock.c, which is cheaper outside). */
   /* The direct methods step FR_DYN_BATCH profiles together; batches are fixed
    * by profile index (p / batch), never by thread. */
   const int batch = opt->method == FR_DYN_MODAL ? 1 : FR_DYN_BATCH;
-  for (int k = 0; k < nthreads && !rc; k++) rc = tws_make(&st, &tws[k], batch, 0, err);
+  for (int k = 0; k < nthreads && !rc; k++) rc = tws_make(stp, &tws[k], batch, 0, err);
   if (rc) goto done;
   {
     const int nm = FR_SIM_NMETRICS * no;
@@ -440,10 +475,10 @@ static int sim_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_
         for (int b = 0; b < cnt; b++) prc[p0 + b] = FR_EINTERRUPT;
         continue;
       }
-      int r = run_batch(&st, &tws[tid], opt->first_profile + (uint64_t)p0, cnt, &e);
+      int r = run_batch(stp, &tws[tid], first_profile + (uint64_t)p0, cnt, &e);
       for (int b = 0; b < cnt; b++) {
         int rb = r ? r
-                   : profile_metrics(&st, &tws[tid], b, opt->first_profile + (uint64_t)(p0 + b),
+                   : profile_metrics(stp, &tws[tid], b, first_profile + (uint64_t)(p0 + b),
                                      pv + (size_t)(p0 + b) * (size_t)nm, &e);
         prc[p0 + b] = rb;
         if (rb && terr[tid].code == 0) terr[tid] = e;
@@ -481,13 +516,25 @@ done:
   fr__free(terr);
   fr__free(pv);
   fr__free(prc);
-  setup_free(&st);
   if (rc) {
     fr_sim_free(s);
     return rc;
   }
   *out = s;
   return 0;
+}
+
+/* One ensemble: plan, run, free the plan. */
+static int sim_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
+                        fr_sim **out, fr_error *err) {
+  if (!out) return fr_error_set(err, FR_EINVAL, "fr_sim_run: NULL argument");
+  *out = NULL;
+  if (!sys || !road || !opt) return fr_error_set(err, FR_EINVAL, "fr_sim_run: NULL argument");
+  fr_sim_plan *plan = NULL;
+  int rc = sim_plan_new_impl(sys, road, opt, &plan, err);
+  if (!rc) rc = sim_plan_run_impl(plan, opt->first_profile, opt->profiles, out, err);
+  fr_sim_plan_free(plan);
+  return rc;
 }
 
 int fr_sim_nprofiles(const fr_sim *s) { return s->nprofiles; }
@@ -507,9 +554,9 @@ void fr_sim_summary(const fr_sim *s, int o, fr_sim_metric m, fr_stats_summary *o
   fr_stats_of(v, v ? s->nprofiles : 0, s->ci_level, out);
 }
 void fr_sim_get_info(const fr_sim *s, fr_sim_info *info) { *info = s->info; }
-int fr_sim_nwarnings(const fr_sim *s) { return s->nwarn; }
+int fr_sim_nwarnings(const fr_sim *s) { return s->warn.n; }
 const char *fr_sim_warning(const fr_sim *s, int i) {
-  return i >= 0 && i < s->nwarn ? s->warn[i] : NULL;
+  return i >= 0 && i < s->warn.n ? s->warn.w[i] : NULL;
 }
 
 static int sim_history_run_impl(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt, uint64_t profile, fr_sim_history *out, fr_error *err) {
@@ -553,6 +600,23 @@ void fr_sim_history_free(fr_sim_history *h) {
 int fr_sim_run(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt, fr_sim **out, fr_error *err) {
   fr__blas_serial_enter();
   int rc = sim_run_impl(sys, road, opt, out, err);
+  fr__blas_serial_leave();
+  return rc;
+}
+
+int fr_sim_plan_new(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
+                    fr_sim_plan **out, fr_error *err) {
+  if (!out) return fr_error_set(err, FR_EINVAL, "fr_sim_plan_new: NULL argument");
+  fr__blas_serial_enter();
+  int rc = sim_plan_new_impl(sys, road, opt, out, err);
+  fr__blas_serial_leave();
+  return rc;
+}
+
+int fr_sim_plan_run(const fr_sim_plan *plan, uint64_t first_profile, int profiles, fr_sim **out,
+                    fr_error *err) {
+  fr__blas_serial_enter();
+  int rc = sim_plan_run_impl(plan, first_profile, profiles, out, err);
   fr__blas_serial_leave();
   return rc;
 }

@@ -44,12 +44,7 @@ void fr__road_fit_power(const double *logn, const double *logg, const double *we
 /* Peek at a CSV header: 1 if it is a PSD table, 0 a profile, <0 error. */
 int fr__road_csv_kind(const char *path, fr_error *err);
 
-/* FFTW planning and plan destruction are not thread-safe: every call goes through
- * these, which hold the OpenMP critical section named fr_fftw_planner (other
- * modules planning FFTW from threads should use the same name). */
-#include <fftw3.h>
-fftw_plan fr__fftw_plan_r2c(int n, double *in, fftw_complex *out);
-fftw_plan fr__fftw_plan_c2r(int n, fftw_complex *in, double *out);
-void fr__fftw_destroy(fftw_plan p);
+/* FFTW plans are made through the process-wide planner lock. */
+#include "core/fftw_plan.h"
 
 #endif

@@ -1,16 +1,18 @@
-/* flexride study — the runner: cases shared between MPI ranks through a work
- * queue on rank 0 (longest expected work first, each case to whichever rank
- * asks next), each case advanced batch by batch; a batch is one
- * fr_sim_run over `batch` consecutive profiles with OpenMP across them (the
- * dynamics module's parallel loop). Batches, not whole cases, run one at a
- * time in a process because planning a run (fr_dyn_create: ARPACK for large
- * models) is not thread-safe; the profiles of a batch are.
+/* flexride study — the runner. One process runs its cases from a work queue
+ * (largest expected work first): with T threads, up to T cases at once, one
+ * thread each (fewer cases than threads: the threads left over run the
+ * profiles of a batch). Between MPI ranks the same queue lives on rank 0,
+ * which hands each case to whichever rank asks next; a rank runs one case at
+ * a time with its threads across the profiles. A case is planned once
+ * (fr_sim_plan_new: modes, filters, road synthesis) and advanced batch by
+ * batch on that plan (fr_sim_plan_run).
  *
- * Determinism: profile p of case c is (case seed, p) whatever rank computes
- * it; the stopping rule of an adaptive case looks only at its own committed
- * profiles after whole batches, in batch order; rank 0 commits every batch of
- * a case in order (a case lives on one rank). */
+ * Determinism: profile p of case c is (case seed, p) whatever thread or rank
+ * computes it; the stopping rule of an adaptive case looks only at its own
+ * committed profiles after whole batches, in batch order; a case lives on one
+ * thread of one rank, and rank 0 commits its batches in order. */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -75,10 +77,22 @@ typedef struct runner {
   double *pending_buf[FR__STUDY_MAX_PENDING];
 #endif
   double cpu_total, cpu_max; /* rank 0: all ranks' CPU seconds, the busiest rank's */
-  double *vals; /* one batch */
   fr_error first_err;
   int first_rc;
+  /* Guards what the threads of one process share: the store and the counters
+   * committed with it, the queue position, the stop flags and first error. */
+  pthread_mutex_t lock;
 } runner;
+
+/* One thread's case in progress: its plan (made at the case's first batch,
+ * freed at its end) and one batch of values, with HDR header slots before
+ * them for the MPI message. */
+typedef struct worker {
+  int threads;        /* threads across the profiles of a batch */
+  int bmax;           /* values of at most bmax profiles */
+  double *buf;        /* HDR + bmax * nobs * metrics */
+  double *vals;       /* buf + HDR */
+} worker;
 
 static double cpu_s(void) {
   struct timespec ts;
@@ -163,34 +177,44 @@ static int compute_spectral(const runner *R, int c, double *vals, fr_error *err)
   return FR_OK;
 }
 
-static int compute_batch(const runner *R, int c, int first, int n, double *vals, fr_error *err) {
+/* The simulation options of case c: all but the profile range, which each
+ * batch gives to fr_sim_plan_run. */
+static void case_sim_options(const runner *R, int c, int threads, fr_sim_options *o) {
+  const fr_study *st = R->st;
+  fr_sim_options_init(o);
+  o->speed_mps = st->speeds_kmh[case_speed(st, c)] / 3.6;
+  o->profiles = st->batch;
+  o->seed = fr_study_case_seed(st->seed, c);
+  o->length_m = st->length_m;
+  o->run_in_m = st->run_in_m;
+  o->tracks = st->tracks;
+  o->amplitudes = st->amplitudes;
+  o->road_dx_m = st->road_dx_m;
+  o->method = st->dyn_method;
+  o->dt = st->dt;
+  o->ci_level = st->level;
+  o->threads = threads;
+}
+
+/* An error of case c, prefixed with what the case is. */
+static int case_error(const runner *R, int c, int rc, fr_error *err) {
+  fr_study_case k;
+  fr_study_get_case(R->st, c, &k);
+  char msg[FR_ERROR_MESSAGE_MAX];
+  snprintf(msg, sizeof msg, "%s", err->message);
+  return fr_error_set(err, rc, "case %d (load case '%s', road '%s', %g km/h): %s", c,
+                      k.load_case, k.road, k.speed_kmh, msg);
+}
+
+/* Profiles first .. first + n - 1 of case c on its plan, into
+ * vals[(p * nobs + o) * metrics + m] in the study's observation order. */
+static int compute_batch(const runner *R, const fr_sim_plan *plan, int c, int first, int n,
+                         double *vals, fr_error *err) {
   const fr_study *st = R->st;
   if (st->spectral) return compute_spectral(R, c, vals, err);
-  fr_sim_options o;
-  fr_sim_options_init(&o);
-  o.speed_mps = st->speeds_kmh[case_speed(st, c)] / 3.6;
-  o.profiles = n;
-  o.seed = fr_study_case_seed(st->seed, c);
-  o.first_profile = (uint64_t)first;
-  o.length_m = st->length_m;
-  o.run_in_m = st->run_in_m;
-  o.tracks = st->tracks;
-  o.amplitudes = st->amplitudes;
-  o.road_dx_m = st->road_dx_m;
-  o.method = st->dyn_method;
-  o.dt = st->dt;
-  o.ci_level = st->level;
-  o.threads = R->threads;
   fr_sim *sim = NULL;
-  int rc = fr_sim_run(R->sys[case_load(st, c)], st->roads[case_road(st, c)], &o, &sim, err);
-  if (rc) {
-    fr_study_case k;
-    fr_study_get_case(st, c, &k);
-    char msg[FR_ERROR_MESSAGE_MAX];
-    snprintf(msg, sizeof msg, "%s", err->message);
-    return fr_error_set(err, rc, "case %d (load case '%s', road '%s', %g km/h): %s", c,
-                        k.load_case, k.road, k.speed_kmh, msg);
-  }
+  int rc = fr_sim_plan_run(plan, (uint64_t)first, n, &sim, err);
+  if (rc) return case_error(R, c, rc, err);
   for (int ob = 0; ob < R->nobs; ob++) {
     int so = -1;
     for (int k = 0; k < fr_sim_nobservations(sim); k++)
@@ -224,24 +248,45 @@ static void report(runner *R) {
   R->opt->progress(&p, R->opt->progress_user);
 }
 
+/* One batch into the store (one transaction), then the progress line. The
+ * threads of a process commit one at a time. */
 static int commit(runner *R, int c, int first, int n, const double *vals, int finish,
                   int converged, fr_error *err) {
+  pthread_mutex_lock(&R->lock);
   int rc = fr__store_commit(R->store, R->st, c, first, n, vals, R->run_id, finish, converged, err);
-  if (rc) return rc;
-  R->states[c].nstored = first + n;
-  R->states[c].done = finish;
-  R->states[c].converged = converged;
-  R->stored += n;
-  R->computed_all += n;
-  if (finish) R->cases_done++;
-  report(R);
-  return FR_OK;
+  if (!rc) {
+    R->states[c].nstored = first + n;
+    R->states[c].done = finish;
+    R->states[c].converged = converged;
+    R->stored += n;
+    R->computed_all += n;
+    if (finish) R->cases_done++;
+    report(R);
+  }
+  pthread_mutex_unlock(&R->lock);
+  return rc;
 }
 
 static void keep_error(runner *R, int rc, const fr_error *e) {
-  if (R->first_rc) return;
-  R->first_rc = rc;
-  R->first_err = *e;
+  pthread_mutex_lock(&R->lock);
+  if (!R->first_rc) {
+    R->first_rc = rc;
+    R->first_err = *e;
+  }
+  pthread_mutex_unlock(&R->lock);
+}
+
+/* The next unfinished case of the work queue, or -1 (none left, or
+ * stopping). Cases go to whichever thread (or, on rank 0, rank) asks first,
+ * so that all finish together whatever the real cost of each case turns out
+ * to be. Called with the lock held, or from rank 0's only thread with MPI. */
+static int take_next(runner *R) {
+  if (R->stopped || R->first_rc) return -1;
+  while (R->next < R->ncases) {
+    int c = R->order[R->next++];
+    if (!R->states[c].done) return c;
+  }
+  return -1;
 }
 
 #if FR_HAVE_MPI
@@ -250,18 +295,6 @@ static void send_stop(runner *R) {
   R->stop_sent = 1;
   int z = 0;
   for (int r = 1; r < R->nranks; r++) MPI_Send(&z, 1, MPI_INT, r, TAG_STOP, MPI_COMM_WORLD);
-}
-
-/* Rank 0: the next unfinished case of the work queue, or -1 (none left, or
- * stopping). Cases go to whichever rank asks first, so that ranks finish
- * together whatever the real cost of each case turns out to be. */
-static int take_next(runner *R) {
-  if (R->stopped || R->first_rc) return -1;
-  while (R->next < R->ncases) {
-    int c = R->order[R->next++];
-    if (!R->states[c].done) return c;
-  }
-  return -1;
 }
 
 /* Handle one message on rank 0. */
@@ -417,13 +450,16 @@ static int post_result(runner *R, const double *msg, size_t len, fr_error *err) 
 }
 #endif
 
-/* Should this rank stop starting new batches? */
-static int should_stop(runner *R) {
-  if (R->stopped || R->first_rc) return 1;
+/* May this thread start a batch of n profiles? No once the run is stopping
+ * (Ctrl-C, an error, told so by rank 0). The profiles are counted when the
+ * batch starts, so that the test hook max_profiles ("stop after the batch
+ * that reaches it") stops at the same count for any number of threads. */
+static int start_batch(runner *R, int n) {
+  pthread_mutex_lock(&R->lock);
   if (R->opt->stop && *R->opt->stop) R->stopped = 1;
   if (R->opt->max_profiles > 0 && R->computed >= R->opt->max_profiles) R->stopped = 1;
 #if FR_HAVE_MPI
-  if (R->nranks > 1) {
+  if (R->nranks > 1) { /* one thread per rank with MPI */
     if (R->rank == 0) {
       if (R->stopped || R->first_rc) send_stop(R);
     } else if (worker_told_to_stop()) {
@@ -431,112 +467,157 @@ static int should_stop(runner *R) {
     }
   }
 #endif
-  return R->stopped || R->first_rc;
+  int go = !R->stopped && !R->first_rc;
+  if (go) R->computed += n;
+  pthread_mutex_unlock(&R->lock);
+  return go;
 }
 
-/* Run one case to its end (or until told to stop). */
-static int run_case(runner *R, int c, fr_error *err) {
+/* Run case c to its end (or until told to stop) on worker W: plan it once,
+ * then batch after batch on that plan. */
+static int run_case(runner *R, worker *W, int c, fr_error *err) {
   const fr_study *st = R->st;
   int l = case_load(st, c);
-  if (!R->sys[l]) { /* a case handed out by the work queue may need a new load case */
+  if (!R->sys[l]) { /* with MPI, a case handed out by the queue may need a new load case */
     int rc = fr_fem_build(st->model, st->load_idx[l], NULL, &R->sys[l], err);
     if (rc) return rc;
   }
+  fr_sim_plan *plan = NULL;
+  int rc = FR_OK;
   while (!R->states[c].done) {
 #if FR_HAVE_MPI
     if (R->nranks > 1 && R->rank == 0) drain(R, 0);
 #endif
-    if (should_stop(R)) return FR_OK;
     int first = R->states[c].nstored;
     int n = st->spectral ? 1 : st->batch;
     if (first + n > case_max(st)) n = case_max(st) - first;
-    int rc = compute_batch(R, c, first, n, R->vals, err);
-    if (rc) return rc;
-    R->computed += n;
-    add_batch(R, c, n, R->vals);
+    if (!start_batch(R, n)) break;
+    if (!plan && !st->spectral) {
+      fr_sim_options o;
+      case_sim_options(R, c, W->threads, &o);
+      rc = fr_sim_plan_new(R->sys[l], st->roads[case_road(st, c)], &o, &plan, err);
+      if (rc) {
+        rc = case_error(R, c, rc, err);
+        break;
+      }
+    }
+    rc = compute_batch(R, plan, c, first, n, W->vals, err);
+    if (rc) break;
+    add_batch(R, c, n, W->vals);
     int finish = 0, converged = 0;
     decide(R, c, first + n, &finish, &converged);
     if (R->rank == 0) {
-      rc = commit(R, c, first, n, R->vals, finish, converged, err);
-      if (rc) return rc;
+      rc = commit(R, c, first, n, W->vals, finish, converged, err);
+      if (rc) break;
     } else {
 #if FR_HAVE_MPI
       size_t len = HDR + (size_t)n * (size_t)R->nobs * FR__STUDY_NMETRICS;
-      double *msg = R->vals - HDR; /* header slots precede the values (see alloc) */
+      double *msg = W->buf; /* header slots precede the values */
       msg[0] = c;
       msg[1] = first;
       msg[2] = n;
       msg[3] = finish;
       msg[4] = converged;
-      int rc2 = post_result(R, msg, len, err);
-      if (rc2) return rc2;
+      rc = post_result(R, msg, len, err);
+      if (rc) break;
 #endif
       R->states[c].nstored = first + n;
       R->states[c].done = finish;
     }
   }
+  fr_sim_plan_free(plan);
+  return rc;
+}
+
+static void worker_free(worker *W) {
+  if (W) fr__free(W->buf);
+}
+
+static int worker_make(const runner *R, int threads, worker *W, fr_error *err) {
+  memset(W, 0, sizeof *W);
+  W->threads = threads;
+  W->bmax = R->st->spectral ? 1 : R->st->batch;
+  W->buf = fr__calloc(HDR + (size_t)W->bmax * (size_t)(R->nobs > 0 ? R->nobs : 1) *
+                                FR__STUDY_NMETRICS,
+                      sizeof(double));
+  if (!W->buf) return fr_error_set(err, FR_ENOMEM, "out of memory");
+  W->vals = W->buf + HDR;
   return FR_OK;
 }
 
-/* The work queue's order (largest expected work first) and, for one rank, the
- * longest-processing-time assignment of the unfinished cases, by the
- * expected work of a case (batches left x (planning + profiles x time steps)).
- * Computed identically on every rank from the same states. */
-static void assign(const runner *R, int *owner, int *queue) {
+/* One process, no MPI: up to R->threads cases at once from the work queue,
+ * each on one thread; with fewer unfinished cases than threads, the spare
+ * threads go to the profiles of each batch. */
+static void run_local(runner *R) {
+  int todo = 0;
+  for (int c = 0; c < R->ncases; c++) todo += !R->states[c].done;
+  int outer = R->threads < todo ? R->threads : todo;
+  if (outer < 1) outer = 1;
+  int inner = R->threads / outer > 1 ? R->threads / outer : 1;
+  worker *W = fr__calloc((size_t)outer, sizeof *W);
+  fr_error e = {0};
+  int rc = W ? FR_OK : fr_error_set(&e, FR_ENOMEM, "out of memory");
+  for (int k = 0; k < outer && !rc; k++) rc = worker_make(R, inner, &W[k], &e);
+  if (rc) {
+    keep_error(R, rc, &e);
+  } else {
+#if FR_HAVE_OPENMP
+#pragma omp parallel num_threads(outer)
+#endif
+    {
+      int tid = 0;
+#if FR_HAVE_OPENMP
+      tid = omp_get_thread_num();
+#endif
+      for (;;) {
+        pthread_mutex_lock(&R->lock);
+        int c = take_next(R);
+        pthread_mutex_unlock(&R->lock);
+        if (c < 0) break;
+        fr_error ce = {0};
+        int r = run_case(R, &W[tid], c, &ce);
+        if (r) keep_error(R, r, &ce);
+      }
+    }
+  }
+  for (int k = 0; W && k < outer; k++) worker_free(&W[k]);
+  fr__free(W);
+}
+
+/* The work queue's order: unfinished cases by expected work, largest first
+ * (so that the long cases do not start last and leave the other threads or
+ * ranks idle at the end), ties by index. Computed identically on every rank
+ * from the same states. */
+static void queue_order(const runner *R, int *queue) {
   const fr_study *st = R->st;
   int n = R->ncases;
-  double *load = fr__calloc((size_t)R->nranks, sizeof(double));
-  int *order = fr__calloc((size_t)(n > 0 ? n : 1), sizeof(int));
   double *cost = fr__calloc((size_t)(n > 0 ? n : 1), sizeof(double));
-  if (!load || !order || !cost) {
-    for (int c = 0; c < n; c++) {
-      owner[c] = c % R->nranks;
-      queue[c] = c;
-    }
-    fr__free(load);
-    fr__free(order);
-    fr__free(cost);
-    return;
-  }
+  for (int c = 0; c < n; c++) queue[c] = c;
+  if (!cost) return; /* index order: only the balance suffers */
   for (int c = 0; c < n; c++) {
     double v = st->speeds_kmh[case_speed(st, c)] / 3.6;
-    double run_in = st->run_in_m >= 0 ? st->run_in_m : fmax(v, 10.0);
-    /* Work of one batch, in units of ~1 ms on the bus: planning (modes,
-     * filters: as much as ~12 profiles at 40 km/h, measured) plus its
-     * profiles, each a road synthesis (~2) and (run-in + length) / v time steps. */
+    double run_in = st->run_in_m >= 0 ? st->run_in_m : fmax(2.0 * v, 20.0);
+    /* Work in units of ~1 ms on the bus: planning once (modes, filters, the
+     * road synthesis: ~100, measured) plus each profile, a road synthesis
+     * (~2) and (run-in + length) / v time steps. */
     double per_profile = 2.0 + (st->length_m + run_in) / v;
-    double plan = 120.0;
+    double plan = 100.0;
     int left = case_max(st) - R->states[c].nstored;
     if (st->adaptive && !st->spectral) {
       int need = st->min_count - R->states[c].nstored;
       left = need > st->batch ? need : st->batch; /* at least one more batch */
     }
-    int b = st->spectral ? 1 : st->batch;
-    double batches = ceil((double)left / (double)b);
-    cost[c] = R->states[c].done
-                  ? 0.0
-                  : (st->spectral ? 1.0 : batches * (plan + (double)b * per_profile));
-    order[c] = c;
+    cost[c] = R->states[c].done ? 0.0 : (st->spectral ? 1.0 : plan + (double)left * per_profile);
   }
   /* insertion sort by cost, descending, ties by index: deterministic */
   for (int i = 1; i < n; i++) {
-    int k = order[i], j = i - 1;
-    while (j >= 0 && (cost[order[j]] < cost[k] || (cost[order[j]] == cost[k] && order[j] > k))) {
-      order[j + 1] = order[j];
+    int k = queue[i], j = i - 1;
+    while (j >= 0 && (cost[queue[j]] < cost[k] || (cost[queue[j]] == cost[k] && queue[j] > k))) {
+      queue[j + 1] = queue[j];
       j--;
     }
-    order[j + 1] = k;
+    queue[j + 1] = k;
   }
-  for (int i = 0; i < n; i++) {
-    int best = 0;
-    for (int r = 1; r < R->nranks; r++)
-      if (load[r] < load[best]) best = r;
-    owner[order[i]] = best;
-    load[best] += cost[order[i]];
-  }
-  for (int i = 0; i < n; i++) queue[i] = order[i];
-  fr__free(load);
-  fr__free(order);
   fr__free(cost);
 }
 
@@ -579,7 +660,7 @@ static void runner_free(runner *R) {
   fr__free(R->states);
   fr__free(R->acc);
   fr__free(R->order);
-  if (R->vals) fr__free(R->vals - HDR);
+  pthread_mutex_destroy(&R->lock);
 }
 
 int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
@@ -595,6 +676,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   memset(&R, 0, sizeof R);
   R.st = st;
   R.opt = opt;
+  pthread_mutex_init(&R.lock, NULL);
   R.ncases = fr_study_ncases(st);
   R.nobs = st->nobs;
   R.nranks = 1;
@@ -633,13 +715,9 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   R.states = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof *R.states);
   R.acc = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1) * (size_t)(R.nobs > 0 ? R.nobs : 1),
                      sizeof *R.acc);
-  int bmax = st->spectral ? 1 : st->batch;
-  double *vb = fr__calloc(HDR + (size_t)bmax * (size_t)R.nobs * FR__STUDY_NMETRICS, sizeof(double));
-  R.vals = vb ? vb + HDR : NULL;
   R.sys = fr__calloc((size_t)st->nload, sizeof(fr_linsys *));
-  int *owner = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof(int));
   R.order = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof(int));
-  if (!R.states || !R.acc || !vb || !R.sys || !owner || !R.order)
+  if (!R.states || !R.acc || !R.sys || !R.order)
     rc = fr_error_set(err, FR_ENOMEM, "out of memory");
   for (int c = 0; !rc && c < R.ncases * R.nobs; c++) fr_stats_init(&R.acc[c]);
   if (!rc && R.rank == 0) rc = prepare_store(&R, err);
@@ -662,13 +740,13 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
     }
   }
 #endif
-  if (!rc) assign(&R, owner, R.order);
-  /* Systems of the load cases this rank needs (built once, shared by batches;
-   * with several ranks each builds what the work queue hands it, in run_case). */
+  if (!rc) queue_order(&R, R.order);
+  /* Systems of the load cases still needed (built once, before the threads
+   * start, and shared by them; with several ranks each builds what the work
+   * queue hands it, in run_case). */
   for (int l = 0; !rc && R.nranks == 1 && l < st->nload; l++) {
     int need = 0;
-    for (int c = 0; c < R.ncases; c++)
-      need |= owner[c] == R.rank && !R.states[c].done && case_load(st, c) == l;
+    for (int c = 0; c < R.ncases; c++) need |= !R.states[c].done && case_load(st, c) == l;
     if (need) rc = fr_fem_build(st->model, st->load_idx[l], NULL, &R.sys[l], err);
   }
   /* From here on every rank takes part in the end phase, so that a failure
@@ -676,7 +754,6 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   if (R.rank == 0 && !R.store) store_failed = 1;
   if (store_failed) {
     runner_free(&R);
-    fr__free(owner);
 #ifdef FR__HAVE_OPENBLAS_HOOKS
     if (blas_threads > 0) openblas_set_num_threads(blas_threads);
 #endif
@@ -687,24 +764,25 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
     rc = FR_OK;
   }
   if (R.nranks == 1) {
-    for (int c = 0; c < R.ncases && !R.first_rc; c++) {
-      if (owner[c] != R.rank || R.states[c].done) continue;
-      fr_error e = {0};
-      int r = run_case(&R, c, &e);
-      if (r) keep_error(&R, r, &e);
-      if (R.stopped) break;
-    }
+    run_local(&R);
   }
 #if FR_HAVE_MPI
   else {
     /* A work queue: rank 0 hands out cases, largest expected work first, to
      * whichever rank asks (itself included), so that the ranks finish
-     * together. A case's results do not depend on the rank that runs it. */
-    if (R.rank == 0) {
+     * together. A case's results do not depend on the rank that runs it. A
+     * rank runs one case at a time, its threads across the profiles (MPI is
+     * called from this thread only). */
+    worker W;
+    fr_error we = {0};
+    int wrc = worker_make(&R, R.threads, &W, &we);
+    if (wrc) {
+      keep_error(&R, wrc, &we);
+    } else if (R.rank == 0) {
       int c;
       while (!R.first_rc && !R.stopped && (c = take_next(&R)) >= 0) {
         fr_error e = {0};
-        int r = run_case(&R, c, &e);
+        int r = run_case(&R, &W, c, &e);
         if (r) keep_error(&R, r, &e);
       }
     } else {
@@ -714,13 +792,14 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
         int more = !R.first_rc && !R.stopped;
         if (more) request_case(); /* the next one, answered while this one runs */
         fr_error e = {0};
-        int r = run_case(&R, c, &e);
+        int r = run_case(&R, &W, c, &e);
         if (r) keep_error(&R, r, &e);
         if (!more) break;
         c = wait_case(); /* every request gets its answer, even when stopping */
         if (R.first_rc || R.stopped) c = -1;
       }
     }
+    worker_free(&W);
   }
 #endif
 #if FR_HAVE_MPI
@@ -783,7 +862,6 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   }
 #endif
   runner_free(&R);
-  fr__free(owner);
 #ifdef FR__HAVE_OPENBLAS_HOOKS
   if (blas_threads > 0) openblas_set_num_threads(blas_threads);
 #endif

@@ -19,7 +19,7 @@ speeds_kmh: {from: 30, to: 100, step: 10}
 roads: [good]
 method: modal
 simulation: {length_m: 60, run_in_m: 10}
-profiles: 150
+profiles: 1000  # ~4 s on one thread: still running at the SIGINT after 1 s
 EOS
 "$fr" study "$dir/long.yaml" --db "$dir/long.db" --threads 1 --quiet >"$dir/out1" 2>"$dir/err1" &
 pid=$!
@@ -44,11 +44,11 @@ if [ $rc -ne 0 ]; then echo "FAIL study --resume: exit $rc"; cat "$dir/err2"; fa
 "$fr" results "$dir/long.db" --csv "$dir/csv" >/dev/null 2>&1 || { echo "FAIL results"; fail=1; }
 rows=$(($(wc -l <"$dir/csv/profiles.csv") - 1))
 uniq=$(tail -n +2 "$dir/csv/profiles.csv" | cut -d, -f1-3 | sort -u | wc -l)
-if [ "$rows" -ne 2400 ] || [ "$uniq" -ne 2400 ]; then
-  echo "FAIL study: after resume $rows rows ($uniq distinct), expected 8 cases x 150 profiles x 2 observations = 2400"
+if [ "$rows" -ne 16000 ] || [ "$uniq" -ne 16000 ]; then
+  echo "FAIL study: after resume $rows rows ($uniq distinct), expected 8 cases x 1000 profiles x 2 observations = 16000"
   fail=1
 else
-  echo "ok   study --resume: finished, 2400 profile rows, each once"
+  echo "ok   study --resume: finished, 16000 profile rows, each once"
 fi
 
 # simulate: SIGINT during the run; the previous --out result must survive.

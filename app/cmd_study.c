@@ -80,7 +80,7 @@ static int launched_by_mpi(void) {
 
 int fr_cmd_study(int argc, char **argv) {
   const char *db = NULL, *csv = NULL, *json = NULL;
-  int resume = 0, quiet = 0;
+  int resume = 0, quiet = 0, other_build = 0;
   long threads = 0;
   const char *pos[1] = {NULL};
   fr_cli_opt opts[] = {
@@ -92,6 +92,9 @@ int fr_cmd_study(int argc, char **argv) {
       {"csv", FR_OPT_STRING, "DIR", "export the results as CSV files into DIR at the end", &csv, 0},
       {"json", FR_OPT_STRING, "FILE", "export the results as JSON at the end", &json, 0},
       {"quiet", FR_OPT_FLAG, NULL, "no progress line and no closing summary", &quiet, 0},
+      {"allow-other-build", FR_OPT_FLAG, NULL,
+       "with --resume: accept a store started by another build of flexride or another "
+       "BLAS/LAPACK (its results may differ in the last digits)", &other_build, 0},
   };
   fr_cli_spec spec = {
       "study", "STUDY.yaml", 1, 1,
@@ -134,6 +137,7 @@ int fr_cmd_study(int argc, char **argv) {
   fr_study_run_options_init(&ro);
   ro.db_path = db;
   ro.resume = resume;
+  ro.allow_other_build = other_build;
   ro.threads = (int)threads;
   ro.stop = &stop_requested;
   ro.progress = on_progress;

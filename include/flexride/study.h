@@ -102,7 +102,11 @@ typedef void (*fr_study_progress_fn)(const fr_study_progress *p, void *user);
  * pointer gives the same defaults). */
 typedef struct fr_study_run_options {
   const char *db_path; /**< NULL: fr_study_default_db */
-  int resume;          /**< 1: continue a store made by the same study (and model) file */
+  int resume;          /**< 1: continue a store made by the same study (and model) file
+                            and the same build of flexride (version, BLAS, LAPACK) */
+  int allow_other_build; /**< with resume: accept a store started by another build (its
+                              profiles may then differ in the last digits from the ones
+                              this build would have computed) */
   int threads;         /**< 0: OpenMP default */
   /** Stop cleanly when *stop becomes nonzero (signal handler): work in flight
    * is finished and committed, nothing new is started. May be NULL. */

@@ -627,7 +627,7 @@ static void queue_order(const runner *R, int *queue) {
 static int prepare_store(runner *R, fr_error *err) {
   const fr_study *st = R->st;
   const char *db = R->opt->db_path ? R->opt->db_path : fr_study_default_db(st);
-  int rc = fr__store_open(db, st, !R->opt->resume, &R->store, err);
+  int rc = fr__store_open(db, st, !R->opt->resume, R->opt->allow_other_build, &R->store, err);
   if (!rc) rc = fr__store_case_states(R->store, R->ncases, R->states, err);
   int maxn = 0;
   for (int c = 0; !rc && c < R->ncases; c++)

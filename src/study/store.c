@@ -171,11 +171,29 @@ static int verify(fr__store *s, fr_error *err) {
   return FR_OK;
 }
 
-/* The store belongs to this study and model (byte-identical files). */
-static int check_owner(fr__store *s, const fr_study *st, fr_error *err) {
+/* What decides the last digits of a result besides the inputs: this
+ * library's version and build, and the BLAS and LAPACK it runs on (another
+ * OpenBLAS kernel or LAPACK release rounds differently). Weak symbols: with
+ * another BLAS the BLAS part says so. */
+extern char *openblas_get_config(void) __attribute__((weak));
+extern void ilaver_(int *major, int *minor, int *patch);
+
+void fr__study_build_id(char *buf, size_t n) {
+  int a = 0, b = 0, c = 0;
+  ilaver_(&a, &b, &c);
+  snprintf(buf, n, "flexride %s (%s); BLAS %s; LAPACK %d.%d.%d", fr_version(),
+           fr_build_features(), openblas_get_config ? openblas_get_config() : "not OpenBLAS",
+           a, b, c);
+}
+
+/* The store belongs to this study and model (byte-identical files), and was
+ * made by this build unless allow_other_build. */
+static int check_owner(fr__store *s, const fr_study *st, int allow_other_build, fr_error *err) {
   sqlite3_stmt *q = NULL;
-  if (sqlite3_prepare_v2(s->db, "SELECT sha256, model_sha256, ncases FROM study WHERE id = 1", -1,
-                         &q, NULL) != SQLITE_OK)
+  if (sqlite3_prepare_v2(s->db,
+                         "SELECT sha256, model_sha256, ncases, flexride_version FROM study "
+                         "WHERE id = 1",
+                         -1, &q, NULL) != SQLITE_OK)
     return db_fail(s, err, "reading the study record");
   int rc = FR_OK;
   if (sqlite3_step(q) != SQLITE_ROW) {
@@ -197,6 +215,18 @@ static int check_owner(fr__store *s, const fr_study *st, fr_error *err) {
                         s->path, st->model_path, mh ? mh : "?", st->model_sha256);
     else if (sqlite3_column_int64(q, 2) != fr_study_ncases(st))
       rc = refuse(s, err, "its case count does not match the study");
+    else if (!allow_other_build) {
+      const char *b = (const char *)sqlite3_column_text(q, 3);
+      char mine[512];
+      fr__study_build_id(mine, sizeof mine);
+      if (!b || strcmp(b, mine))
+        rc = fr_error_set(err, FR_EINPUT,
+                          "%s: was started by another build of flexride ('%s'; this is '%s'): "
+                          "the profiles it adds could differ in the last digits from an "
+                          "uninterrupted run; finish it with that build, start a new store "
+                          "with --db, or accept the difference with --allow-other-build",
+                          s->path, b ? b : "?", mine);
+    }
   }
   sqlite3_finalize(q);
   return rc;
@@ -234,7 +264,9 @@ static int write_study(fr__store *s, const fr_study *st, fr_error *err) {
     sqlite3_bind_text(q, 5, st->model_path, -1, SQLITE_STATIC);
     sqlite3_bind_blob64(q, 6, st->model_text, st->model_len, SQLITE_STATIC);
     sqlite3_bind_text(q, 7, st->model_sha256, -1, SQLITE_STATIC);
-    sqlite3_bind_text(q, 8, fr_version(), -1, SQLITE_STATIC);
+    char build[512];
+    fr__study_build_id(build, sizeof build);
+    sqlite3_bind_text(q, 8, build, -1, SQLITE_TRANSIENT);
     sqlite3_bind_int(q, 9, fr_study_ncases(st));
     sqlite3_bind_text(q, 10, st->spectral ? "spectral" : fr_dyn_method_name(st->dyn_method), -1,
                       SQLITE_STATIC);
@@ -295,8 +327,8 @@ static int open_db(const char *path, int flags, fr__store **out, fr_error *err) 
   return FR_OK;
 }
 
-int fr__store_open(const char *path, const fr_study *st, int create, fr__store **out,
-                   fr_error *err) {
+int fr__store_open(const char *path, const fr_study *st, int create, int allow_other_build,
+                   fr__store **out, fr_error *err) {
   *out = NULL;
   struct stat sb;
   int exists = stat(path, &sb) == 0;
@@ -314,7 +346,7 @@ int fr__store_open(const char *path, const fr_study *st, int create, fr__store *
   if (rc) return rc;
   if (!create) {
     rc = verify(s, err);
-    if (!rc && st) rc = check_owner(s, st, err);
+    if (!rc && st) rc = check_owner(s, st, allow_other_build, err);
   }
   if (!rc) rc = exec(s, "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;", err);
   if (!rc && create) rc = write_study(s, st, err);

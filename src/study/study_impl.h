@@ -64,10 +64,14 @@ void fr__study_sha256(const void *data, size_t len, char hex[65]);
 typedef struct fr__store fr__store;
 /* Create (create = 1, the file must not exist or be empty) or open an existing
  * store; checks application_id, user_version, the schema and, when st is not
- * NULL, that the store belongs to st (hashes). Refusals are FR_EINPUT naming
+ * NULL, that the store belongs to st (hashes) and, unless allow_other_build,
+ * was made by this build (fr__study_build_id). Refusals are FR_EINPUT naming
  * the file. */
-int fr__store_open(const char *path, const fr_study *st, int create, fr__store **out,
-                   fr_error *err);
+int fr__store_open(const char *path, const fr_study *st, int create, int allow_other_build,
+                   fr__store **out, fr_error *err);
+/* This build's identity as the store records it (study.flexride_version):
+ * version, features, BLAS configuration, LAPACK version. */
+void fr__study_build_id(char *buf, size_t n);
 /* Read-only open for exports (any study). */
 int fr__store_open_readonly(const char *path, fr__store **out, fr_error *err);
 void fr__store_close(fr__store *s);

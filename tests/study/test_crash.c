@@ -12,9 +12,11 @@
 
 #include "study_test_util.h"
 
-static const char *SPEEDS = "[40, 70, 100]";
+/* ~1000 profiles of 99 m, ~0.6 s on one thread: long enough that the kill, sent once
+ * 40 are committed, lands well before the end even on a loaded machine. */
+static const char *SPEEDS = "[40, 50, 60, 70, 80, 90, 100]";
 static const char *ROADS = "[good, average, iso:C]";
-static const char *PROFILES = "{target: 0.01, min: 8, max: 24, batch: 4}"; /* mostly max */
+static const char *PROFILES = "{target: 0.001, min: 8, max: 48, batch: 4}"; /* all reach max */
 
 /* Committed profiles (the study has one observation: rows = profiles). */
 static long long stored_profiles(const char *db) {
@@ -36,6 +38,8 @@ static void make_study(char *dir, size_t n, const char *name, char *path, size_t
   st_dir(name, dir, n);
   char text[4096];
   st_qc_study(text, sizeof text, SPEEDS, ROADS, PROFILES, 99);
+  char *len = strstr(text, "length_m: 40,");
+  if (len) memcpy(len, "length_m: 99,", 13); /* longer runs, see SPEEDS */
   /* one observation, so that rows = profiles */
   strcat(text, "observations: [body]\n");
   snprintf(path, pn, "%s/s.yaml", dir);
@@ -232,5 +236,47 @@ FR_TEST(changed_study_file_is_refused) {
   fr_study_free(st);
 }
 
+/* A store started by another build (here: its recorded build rewritten) is
+ * not resumed unless asked; asked, it finishes. */
+FR_TEST(other_build_is_refused_unless_allowed) {
+  char dir[1024], path[1200], db[1200];
+  make_study(dir, sizeof dir, "crash-build", path, sizeof path);
+  fr_error err = {0};
+  fr_study *st = NULL;
+  FR_CHECK_OK(fr_study_load(path, &st, &err), &err);
+  if (!st) return;
+  snprintf(db, sizeof db, "%s/b.db", dir);
+  fr_study_run_options o;
+  fr_study_run_options_init(&o);
+  o.db_path = db;
+  o.max_profiles = 8;
+  fr_study_run_result res;
+  FR_CHECK_OK(fr_study_run(st, &o, &res, &err), &err);
+  /* The store records this build: version, features, BLAS, LAPACK. */
+  sqlite3 *h = NULL;
+  FR_CHECK(sqlite3_open(db, &h) == SQLITE_OK);
+  sqlite3_stmt *q = NULL;
+  FR_CHECK(sqlite3_prepare_v2(h, "SELECT flexride_version FROM study", -1, &q, NULL) == SQLITE_OK);
+  FR_CHECK(sqlite3_step(q) == SQLITE_ROW);
+  const char *b = (const char *)sqlite3_column_text(q, 0);
+  FR_CHECK(b && strstr(b, "flexride ") == b && strstr(b, "; BLAS ") && strstr(b, "; LAPACK "));
+  sqlite3_finalize(q);
+  FR_CHECK(sqlite3_exec(h, "UPDATE study SET flexride_version = 'flexride 0.0.1 (old)'", NULL,
+                        NULL, NULL) == SQLITE_OK);
+  sqlite3_close(h);
+  o.resume = 1;
+  o.max_profiles = 0;
+  FR_CHECK(fr_study_run(st, &o, &res, &err) == FR_EINPUT);
+  FR_CHECK(strstr(err.message, "was started by another build of flexride ('flexride 0.0.1 "
+                               "(old)'; this is 'flexride ") != NULL);
+  FR_CHECK(strstr(err.message, "--allow-other-build") != NULL);
+  FR_CHECK_INT(stored_profiles(db), 8);
+  o.allow_other_build = 1;
+  FR_CHECK_OK(fr_study_run(st, &o, &res, &err), &err);
+  FR_CHECK_INT(res.interrupted, 0);
+  fr_study_free(st);
+}
+
 FR_TEST_MAIN(sigkill_then_resume, ctrl_c_stops_cleanly_and_says_how_to_resume,
-             max_profiles_hook_then_resume, changed_study_file_is_refused)
+             max_profiles_hook_then_resume, changed_study_file_is_refused,
+             other_build_is_refused_unless_allowed)

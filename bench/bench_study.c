@@ -1,8 +1,9 @@
 /* flexride benchmark — studies: the example sweep (108 cases of the bus,
- * modal method) end to end, the speed-up of 2 MPI ranks over 1 on a
- * 27-case sub-sweep (one thread per rank), and the peak memory of one case
- * with 16 and with 256 profiles (flat: the runner keeps accumulators, not
- * profiles). Run from the source directory (scripts/bench.sh). */
+ * modal method, adaptive counts) end to end on the machine's threads; its
+ * speed-up from 2 threads over 1 (cases in parallel within one process) and
+ * from 2 MPI ranks over 1 (one thread per rank); and the peak memory of one
+ * case with 16 and with 256 profiles (flat: the runner keeps accumulators,
+ * not profiles). Run from the source directory (scripts/bench.sh). */
 #include <libgen.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,11 +26,11 @@ static double children_cpu_s(void) {
 /* Wall time of the command; *cpu gets the CPU seconds of its processes (on a
  * machine shared with other work, wall times overstate; CPU does not), and
  * *busiest the CPU seconds of its busiest rank as `flexride study` reports. */
-static double run_cli(const char *launcher, const char *study, const char *db, double *cpu,
-                      double *busiest) {
+static double run_cli(const char *launcher, const char *study, const char *options,
+                      const char *db, double *cpu, double *busiest) {
   char cmd[8192];
-  snprintf(cmd, sizeof cmd, "rm -f '%s' '%s-wal' '%s-shm' && %s '%s' study '%s' --db '%s'", db, db,
-           db, launcher, prog, study, db);
+  snprintf(cmd, sizeof cmd, "rm -f '%s' '%s-wal' '%s-shm' && %s '%s' study '%s' %s --db '%s'", db,
+           db, db, launcher, prog, study, options, db);
   double c0 = children_cpu_s();
   double t0 = fr_bench_now();
   FILE *p = popen(cmd, "r");
@@ -104,25 +105,25 @@ int main(int argc, char **argv) {
   char db[1024];
   snprintf(db, sizeof db, "%s/sweep.db", dir);
   double cpu = 0, cpu1 = 0, cpu2 = 0, b0 = 0, b1 = 0, b2 = 0;
-  double t = run_cli("", "examples/study-speed-sweep.yaml", db, &cpu, &b0);
+  double t = run_cli("", "examples/study-speed-sweep.yaml", "", db, &cpu, &b0);
   printf("example sweep: %.2f s wall, %.2f s CPU\n", t, cpu);
   fr_bench_report("study_example_sweep_108_cases", t, "s", 60.0, 1);
 
-  /* 2. MPI: 54 cases (2 load cases x 3 roads x 9 speeds), one thread per rank. */
-  char sub[4096];
-  snprintf(sub, sizeof sub,
-           "flexride_study: 1\nmodel: %s/examples/urban-bus.yaml\nload_cases: [chassis, gvw]\n"
-           "speeds_kmh: {from: 40, to: 120, step: 10}\nroads: [good, average, iso:B]\n"
-           "observations: [driver, passenger-mid, passenger-rear]\nmethod: modal\n"
-           "profiles: 16\nseed: 9\n",
-           FR_SOURCE_DIR);
-  char subp[1024];
-  snprintf(subp, sizeof subp, "%s/sub.yaml", dir);
-  write_file(subp, sub);
+  /* 2. OpenMP: the same sweep on one thread and on two (cases in parallel). */
+  double tt1 = run_cli("", "examples/study-speed-sweep.yaml", "--threads 1", db, &cpu1, &b1);
+  double tt2 = run_cli("", "examples/study-speed-sweep.yaml", "--threads 2", db, &cpu2, &b2);
+  printf("--threads 1: %.2f s wall (%.2f s CPU), --threads 2: %.2f s wall (%.2f s CPU)\n", tt1,
+         cpu1, tt2, cpu2);
+  fr_bench_report("study_openmp_2_threads_speedup_wall", tt1 / tt2, "x", 1.8, 0);
+
+  /* 3. MPI: the same sweep, one thread per rank. The wall time includes
+   * mpirun's start-up (~0.4 s, the same for 1 and 2 ranks). */
   snprintf(db, sizeof db, "%s/mpi1.db", dir);
-  double t1 = run_cli("OMP_NUM_THREADS=1 mpirun -n 1 --oversubscribe", subp, db, &cpu1, &b1);
+  double t1 = run_cli("OMP_NUM_THREADS=1 mpirun -n 1 --oversubscribe",
+                      "examples/study-speed-sweep.yaml", "", db, &cpu1, &b1);
   snprintf(db, sizeof db, "%s/mpi2.db", dir);
-  double t2 = run_cli("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe", subp, db, &cpu2, &b2);
+  double t2 = run_cli("OMP_NUM_THREADS=1 mpirun -n 2 --oversubscribe",
+                      "examples/study-speed-sweep.yaml", "", db, &cpu2, &b2);
   printf("mpirun -n 1: %.2f s wall (%.2f s CPU), -n 2: %.2f s wall (%.2f s CPU, busiest rank "
          "%.2f s)\n", t1, cpu1, t2, cpu2, b2);
   fr_bench_report("study_mpi_2_ranks_speedup_wall", t1 / t2, "x", 1.8, 0);

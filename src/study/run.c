@@ -46,8 +46,7 @@ extern int openblas_get_num_threads(void) __attribute__((weak));
 #define FR__HAVE_OPENBLAS_HOOKS 1
 #endif
 
-enum { TAG_RESULT = 701, TAG_DONE = 702, TAG_ERROR = 703, TAG_STOP = 704, TAG_REQUEST = 705,
-       TAG_ASSIGN = 706 };
+enum { TAG_RESULT = 701, TAG_DONE = 702, TAG_ERROR = 703, TAG_STOP = 704 };
 enum { HDR = 5 };
 #define FR__STUDY_MAX_PENDING 64 /* case, first, n, finish, converged (as doubles: exact integers) */
 
@@ -56,7 +55,7 @@ typedef struct runner {
   const fr_study_run_options *opt;
   int ncases, nobs, rank, nranks, threads;
   int *order; /* cases by expected work, largest first (the work queue) */
-  int next;   /* rank 0: next position in order to hand out */
+  int next;   /* one process: next position in order to hand out */
   fr_linsys **sys; /* per study load case */
   fr__store *store; /* rank 0 */
   fr__case_state *states;
@@ -70,6 +69,12 @@ typedef struct runner {
   double t0;
   double cpu0;             /* process CPU time at the start */
 #if FR_HAVE_MPI
+  /* Several ranks: the queue position is a counter in a window on rank 0,
+   * taken with an atomic fetch-and-add, so that a rank gets its next case
+   * without waiting for rank 0 to finish a batch and answer. */
+  MPI_Win qwin;
+  long long *qcounter;
+  int have_qwin;
   /* Worker: results in flight to rank 0 (MPI_Isend), so that a send never
    * spins while rank 0 is busy with its own batch. */
   int npending;
@@ -276,17 +281,35 @@ static void keep_error(runner *R, int rc, const fr_error *e) {
   pthread_mutex_unlock(&R->lock);
 }
 
+/* The next position of the work queue: a local counter in one process (called
+ * with the lock held), the counter on rank 0 with several ranks (from each
+ * rank's only MPI thread). */
+static long long next_position(runner *R) {
+#if FR_HAVE_MPI
+  if (R->have_qwin) {
+    long long one = 1, pos = 0;
+    MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, R->qwin);
+    MPI_Fetch_and_op(&one, &pos, MPI_LONG_LONG, 0, 0, MPI_SUM, R->qwin);
+    MPI_Win_unlock(0, R->qwin);
+    return pos;
+  }
+#endif
+  return R->next++;
+}
+
 /* The next unfinished case of the work queue, or -1 (none left, or
- * stopping). Cases go to whichever thread (or, on rank 0, rank) asks first,
- * so that all finish together whatever the real cost of each case turns out
- * to be. Called with the lock held, or from rank 0's only thread with MPI. */
+ * stopping). Cases go to whichever thread or rank asks first, so that all
+ * finish together whatever the real cost of each case turns out to be. Each
+ * position is taken once; the cases skipped are those finished before this
+ * run (every rank starts from the same states). */
 static int take_next(runner *R) {
   if (R->stopped || R->first_rc) return -1;
-  while (R->next < R->ncases) {
-    int c = R->order[R->next++];
+  for (;;) {
+    long long pos = next_position(R);
+    if (pos >= R->ncases) return -1;
+    int c = R->order[pos];
     if (!R->states[c].done) return c;
   }
-  return -1;
 }
 
 #if FR_HAVE_MPI
@@ -300,13 +323,6 @@ static void send_stop(runner *R) {
 /* Handle one message on rank 0. */
 static void handle(runner *R, MPI_Status *stt) {
   int cnt = 0;
-  if (stt->MPI_TAG == TAG_REQUEST) {
-    int z = 0;
-    MPI_Recv(&z, 1, MPI_INT, stt->MPI_SOURCE, TAG_REQUEST, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    int c = take_next(R);
-    MPI_Send(&c, 1, MPI_INT, stt->MPI_SOURCE, TAG_ASSIGN, MPI_COMM_WORLD);
-    return;
-  }
   if (stt->MPI_TAG == TAG_ERROR) {
     MPI_Get_count(stt, MPI_CHAR, &cnt);
     char *buf = fr__calloc((size_t)cnt + 1, 1);
@@ -381,6 +397,19 @@ static void gentle_bcast(void *buf, int count, MPI_Datatype type) {
   }
 }
 
+/* MPI_Barrier that waits by polling with short sleeps (see gentle_bcast). */
+static void gentle_barrier(void) {
+  MPI_Request rq;
+  MPI_Ibarrier(MPI_COMM_WORLD, &rq);
+  for (;;) {
+    int done = 0;
+    MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    struct timespec ts = {0, 2000000};
+    nanosleep(&ts, NULL);
+  }
+}
+
 static int worker_told_to_stop(void) {
   int flag = 0;
   MPI_Status stt;
@@ -392,28 +421,6 @@ static int worker_told_to_stop(void) {
   return flag;
 }
 
-/* Worker: ask rank 0 for a case of the work queue, and wait for its answer
- * (a case index, or -1: none left). Rank 0 answers every request, between its
- * own batches or in its end phase; a worker asks for its next case as soon as
- * it starts one, so that the answer is there when it is needed. */
-static void request_case(void) {
-  int z = 0;
-  MPI_Send(&z, 1, MPI_INT, 0, TAG_REQUEST, MPI_COMM_WORLD);
-}
-
-static int wait_case(void) {
-  int c = -1;
-  for (;;) {
-    int flag = 0;
-    MPI_Status stt;
-    MPI_Iprobe(0, TAG_ASSIGN, MPI_COMM_WORLD, &flag, &stt);
-    if (flag) break;
-    struct timespec ts = {0, 1000000};
-    nanosleep(&ts, NULL);
-  }
-  MPI_Recv(&c, 1, MPI_INT, 0, TAG_ASSIGN, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  return c;
-}
 #endif
 
 #if FR_HAVE_MPI
@@ -768,35 +775,33 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   }
 #if FR_HAVE_MPI
   else {
-    /* A work queue: rank 0 hands out cases, largest expected work first, to
-     * whichever rank asks (itself included), so that the ranks finish
-     * together. A case's results do not depend on the rank that runs it. A
-     * rank runs one case at a time, its threads across the profiles (MPI is
-     * called from this thread only). */
+    /* A work queue: the cases, largest expected work first; each rank (rank 0
+     * too) takes the next position of the shared counter when it is free, so
+     * that the ranks finish together. A case's results do not depend on the
+     * rank that runs it. A rank runs one case at a time, its threads across
+     * the profiles (MPI is called from this thread only). */
+    void *base = NULL;
+    MPI_Win_allocate(R.rank == 0 ? (MPI_Aint)sizeof(long long) : 0, (int)sizeof(long long),
+                     MPI_INFO_NULL, MPI_COMM_WORLD, &base, &R.qwin);
+    R.qcounter = base;
+    R.have_qwin = 1;
+    if (R.rank == 0) { /* position 0, before anyone takes one */
+      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, R.qwin);
+      *R.qcounter = 0;
+      MPI_Win_unlock(0, R.qwin);
+    }
+    gentle_barrier();
     worker W;
     fr_error we = {0};
     int wrc = worker_make(&R, R.threads, &W, &we);
     if (wrc) {
       keep_error(&R, wrc, &we);
-    } else if (R.rank == 0) {
-      int c;
-      while (!R.first_rc && !R.stopped && (c = take_next(&R)) >= 0) {
-        fr_error e = {0};
-        int r = run_case(&R, &W, c, &e);
-        if (r) keep_error(&R, r, &e);
-      }
     } else {
-      request_case();
-      int c = wait_case();
-      while (c >= 0) {
-        int more = !R.first_rc && !R.stopped;
-        if (more) request_case(); /* the next one, answered while this one runs */
+      int c;
+      while ((c = take_next(&R)) >= 0) {
         fr_error e = {0};
         int r = run_case(&R, &W, c, &e);
         if (r) keep_error(&R, r, &e);
-        if (!more) break;
-        c = wait_case(); /* every request gets its answer, even when stopping */
-        if (R.first_rc || R.stopped) c = -1;
       }
     }
     worker_free(&W);
@@ -859,6 +864,8 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
     int rank = res->rank;
     MPI_Bcast(res, (int)sizeof *res, MPI_BYTE, 0, MPI_COMM_WORLD);
     res->rank = rank;
+    /* Last: collective, and no rank may still be sending results to rank 0. */
+    if (R.have_qwin) MPI_Win_free(&R.qwin);
   }
 #endif
   runner_free(&R);

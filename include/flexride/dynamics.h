@@ -37,6 +37,7 @@
 #include "flexride/error.h"
 #include "flexride/export.h"
 #include "flexride/linsys.h"
+#include "flexride/modal.h"
 #include "flexride/road.h"
 #include "flexride/stats.h"
 
@@ -72,6 +73,14 @@ typedef struct fr_dyn_options {
                                 not classical (faster, approximate); 0 (default): exact
                                 coupled damping of the retained modes via the complex modes
                                 of the reduced first-order system when C is not classical */
+  /** modal: the system's modes solved by the caller, to use instead of solving
+   * them (plans of one system at several speeds share one solve); NULL: the
+   * plan solves them (fr_modal_solve_to up to its cut-off). They must be of
+   * this system and reach beyond the cut-off (a mode above it, or all of
+   * them: fr_modal_solve_to up to the highest cut-off of the plans sharing
+   * them), else FR_EINPUT; they must outlive the plan. Results then follow
+   * these modes: to round-off, the same as with the plan's own solve. */
+  const fr_modes *modes;
 } fr_dyn_options;
 
 /** Zero-initialised options with method Newmark (speed and band must be set). */
@@ -241,6 +250,9 @@ typedef struct fr_sim_options {
   double mode_cutoff_factor; /**< modal cut-off factor, see fr_dyn_options (0: 2.0) */
   double mode_cutoff_hz;     /**< modal cut-off, Hz, see fr_dyn_options (0: by the factor) */
   int modal_diagonal; /**< see fr_dyn_options */
+  const fr_modes *modes; /**< modal: the system's modes, shared, see fr_dyn_options (NULL:
+                              each plan solves its own; fr_sim_mode_cutoff_hz tells how far
+                              they must reach) */
   fr_weighting weighting; /**< default Wk */
   double ci_level;    /**< confidence level of the summaries (default 0.95; outside (0, 1): 0.95) */
   int threads;        /**< threads running profiles; 0: OpenMP default (ignored without OpenMP) */
@@ -292,6 +304,15 @@ FR_API int fr_sim_plan_new(const fr_linsys *sys, const fr_road *road, const fr_s
                            fr_sim_plan **out, fr_error *err);
 /** Free a plan (NULL ok); not the system or the road. */
 FR_API void fr_sim_plan_free(fr_sim_plan *p);
+/** The modal cut-off, Hz, that a plan with these options would use on this road
+ * (the explicit cut-off, or the factor times the highest excitation frequency
+ * v n_max of the synthesis band) into *hz, without planning: how far modes
+ * shared between plans (fr_sim_options::modes) must reach, e.g. with
+ * fr_modal_solve_to() up to the highest cut-off of a sweep. Defined for every
+ * method (the modal one uses it). Errors as fr_sim_plan_new() for bad options
+ * or road; FR_EINVAL for a NULL argument. */
+FR_API int fr_sim_mode_cutoff_hz(const fr_linsys *sys, const fr_road *road,
+                                 const fr_sim_options *opt, double *hz, fr_error *err);
 /** Run profile indices first_profile .. first_profile + profiles - 1 of the
  * plan: the result equals, bit for bit, fr_sim_run() with the plan's options
  * and these two values (profile i is always the same road, whichever call

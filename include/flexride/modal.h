@@ -71,6 +71,15 @@ typedef struct fr_modal_options {
  * eigenvalue or shape, K not positive semi-definite), FR_ENOMEM. */
 FR_API int fr_modal_solve(const fr_linsys *sys, const fr_modal_options *opt, fr_modes **out,
                           fr_error *err);
+/** Every mode up to f_hz and the first one above it (all of them when the
+ * system has none above): the dense solver up to FR_MODAL_DENSE_MAX_DOFS DOFs,
+ * otherwise the lowest 64, 128, 256, ... modes (FR_EIG_AUTO) until one lies
+ * above f_hz, so that a truncation at f_hz can say which mode it drops. What
+ * the modal time integration solves (fr_dyn_create), and what a caller
+ * sharing modes between plans (fr_dyn_options::modes) should solve, to the
+ * highest cut-off among them. *out as for fr_modal_solve(); errors as
+ * fr_modal_solve(), and FR_EINVAL for a NULL argument or f_hz not finite. */
+FR_API int fr_modal_solve_to(const fr_linsys *sys, double f_hz, fr_modes **out, fr_error *err);
 /** Free modes and their arrays (NULL ok). */
 FR_API void fr_modes_free(fr_modes *m);
 /** Number of modes solved for (0 for NULL). */

@@ -32,7 +32,8 @@ struct fr_dyn {
   fr_chol *mfac; /* M, for an initial acceleration (NULL if M is not definite) */
   double alpha, beta, gamma;
   /* modal */
-  fr_modes *modes;
+  fr_modes *modes; /* solved by the plan (own_modes) or the caller's (opt.modes) */
+  int own_modes;
   int nm;
   const double **shape; /* nm pointers into modes */
   double *om2, *c2zw;   /* omega^2, phi' C phi */
@@ -84,6 +85,9 @@ double fr__dyn_auto_dt_fs(double f_band_hz, double fs_min);
 
 /* Modal part of the plan (dyn_modal.c). */
 int fr__dyn_modal_setup(fr_dyn *d, fr_error *err);
+/* The modal cut-off of these options, Hz: mode_cutoff_hz, or the factor
+ * (default 2) times f_band_hz. */
+double fr__dyn_cutoff_hz(const fr_dyn_options *o);
 void fr__dyn_modal_free(fr_dyn *d);
 /* Coupled damping (dyn_cmodal.c): D = Phi' C Phi (nm x nm, column-major). */
 int fr__dyn_cmodal_setup(fr_dyn *d, const double *D, fr_error *err);

@@ -48,29 +48,28 @@ void fr__dyn_sdof_coefs(double w2, double c, double h, double *cq, double *cqd, 
   *df1 = a21 * c2 + (1.0 - a22) * ih;
 }
 
-static int solve_modes(fr_dyn *d, double cutoff_hz, fr_error *err) {
-  fr_modal_options mo;
-  memset(&mo, 0, sizeof mo);
-  if (d->n <= FR_MODAL_DENSE_MAX_DOFS) {
-    mo.count = 0;
-    mo.method = FR_EIG_DENSE;
-    return fr_modal_solve(d->sys, &mo, &d->modes, err);
+/* The modes of the plan: the caller's (fr_dyn_options::modes, checked to be
+ * of this system and to reach beyond the cut-off) or solved here. */
+static int get_modes(fr_dyn *d, double cutoff_hz, fr_error *err) {
+  const fr_modes *given = d->opt.modes;
+  if (!given) {
+    d->own_modes = 1;
+    return fr_modal_solve_to(d->sys, cutoff_hz, &d->modes, err);
   }
-  /* Large systems: the lowest modes by Lanczos, doubling the count until one
-   * beyond the cut-off is found (so the truncation can be reported). */
-  int count = 64;
-  for (;;) {
-    if (count > d->n) count = d->n;
-    mo.count = count;
-    mo.method = FR_EIG_AUTO;
-    int rc = fr_modal_solve(d->sys, &mo, &d->modes, err);
-    if (rc) return rc;
-    int got = fr_modes_count(d->modes);
-    if (got < 1 || fr_modes_frequency_hz(d->modes, got - 1) > cutoff_hz || count >= d->n) return 0;
-    fr_modes_free(d->modes);
-    d->modes = NULL;
-    count *= 2;
-  }
+  int total = fr_modes_count(given);
+  if (fr_modes_ndofs(given) != d->n)
+    return fr_error_set(err, FR_EINPUT,
+                        "modal method: the modes given have %d DOFs, the system has %d",
+                        fr_modes_ndofs(given), d->n);
+  if (total < 1 || (total < d->n && !(fr_modes_frequency_hz(given, total - 1) > cutoff_hz)))
+    return fr_error_set(err, FR_EINPUT,
+                        "modal method: the %d modes given end at %g Hz, not above the cut-off "
+                        "%g Hz (solve them with fr_modal_solve_to up to the highest cut-off)",
+                        total, total > 0 ? fr_modes_frequency_hz(given, total - 1) : 0.0,
+                        cutoff_hz);
+  d->modes = (fr_modes *)given; /* borrowed: never freed by the plan */
+  d->own_modes = 0;
+  return FR_OK;
 }
 
 static double dot_out(const fr_output *o, const double *x) {
@@ -115,12 +114,15 @@ static int residual_setup(fr_dyn *d, fr_error *err) {
   return rc;
 }
 
+double fr__dyn_cutoff_hz(const fr_dyn_options *o) {
+  return o->mode_cutoff_hz > 0.0
+             ? o->mode_cutoff_hz
+             : (o->mode_cutoff_factor > 0.0 ? o->mode_cutoff_factor : 2.0) * o->f_band_hz;
+}
+
 int fr__dyn_modal_setup(fr_dyn *d, fr_error *err) {
-  double cutoff = d->opt.mode_cutoff_hz > 0.0
-                      ? d->opt.mode_cutoff_hz
-                      : (d->opt.mode_cutoff_factor > 0.0 ? d->opt.mode_cutoff_factor : 2.0) *
-                            d->opt.f_band_hz;
-  int rc = solve_modes(d, cutoff, err);
+  double cutoff = fr__dyn_cutoff_hz(&d->opt);
+  int rc = get_modes(d, cutoff, err);
   if (rc) return rc;
   int total = fr_modes_count(d->modes);
   int nm = 0;
@@ -211,6 +213,6 @@ void fr__dyn_modal_free(fr_dyn *d) {
                     d->df1, d->phi_in, d->phi_out, d->res_out, d->res_in};
   for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++) fr__free(arrs[k]);
   fr__free((void *)d->shape);
-  fr_modes_free(d->modes);
+  if (d->own_modes) fr_modes_free(d->modes);
   fr__dyn_cmodal_free(d);
 }

@@ -98,8 +98,10 @@ static void setup_free(setup *st) {
   fr_comfort_plan_free(st->cplan);
 }
 
+/* Everything the profiles share; with band_only, only as far as the band and
+ * the modal cut-off (st->info.f_band_hz, st->info.modal.cutoff_hz): no plan. */
 static int setup_make(const fr_linsys *sys, const fr_road *road, const fr_sim_options *o,
-                      setup *st, warnings *warn_to, fr_error *err) {
+                      setup *st, warnings *warn_to, int band_only, fr_error *err) {
   memset(st, 0, sizeof *st);
   st->sys = sys;
   st->opt = *o;
@@ -197,8 +199,14 @@ static int setup_make(const fr_linsys *sys, const fr_road *road, const fr_sim_op
   dop.mode_cutoff_factor = o->mode_cutoff_factor;
   dop.mode_cutoff_hz = o->mode_cutoff_hz;
   dop.modal_diagonal = o->modal_diagonal;
+  dop.modes = o->modes;
   if (o->dt < 0.0 || !isfinite(o->dt))
     return fr_error_set(err, FR_EINPUT, "time step must be positive (got %g s)", o->dt);
+  if (band_only) {
+    st->info.f_band_hz = fband;
+    st->info.modal.cutoff_hz = fr__dyn_cutoff_hz(&dop);
+    return 0;
+  }
   int rc = fr_dyn_create(sys, &dop, &st->dyn, err);
   if (rc) return rc;
   for (int i = 0; i < fr_dyn_nwarnings(st->dyn); i++) sim_warn(warn_to, "%s", fr_dyn_warning(st->dyn, i));
@@ -388,7 +396,7 @@ static int sim_plan_new_impl(const fr_linsys *sys, const fr_road *road, const fr
   if (!sys || !road || !opt) return fr_error_set(err, FR_EINVAL, "fr_sim_plan_new: NULL argument");
   fr_sim_plan *p = fr__calloc(1, sizeof *p);
   if (!p) return fr_error_set(err, FR_ENOMEM, "out of memory (simulation plan)");
-  int rc = setup_make(sys, road, opt, &p->st, &p->warn, err);
+  int rc = setup_make(sys, road, opt, &p->st, &p->warn, 0, err);
   if (rc) {
     setup_free(&p->st);
     fr__free(p);
@@ -564,7 +572,7 @@ static int sim_history_run_impl(const fr_linsys *sys, const fr_road *road, const
   setup st;
   thread_ws t;
   memset(&t, 0, sizeof t);
-  int rc = setup_make(sys, road, opt, &st, NULL, err);
+  int rc = setup_make(sys, road, opt, &st, NULL, 0, err);
   if (!rc) rc = tws_make(&st, &t, 1, 1, err);
   if (!rc) rc = run_profile(&st, &t, profile, err);
   if (!rc) {
@@ -601,6 +609,17 @@ int fr_sim_run(const fr_linsys *sys, const fr_road *road, const fr_sim_options *
   fr__blas_serial_enter();
   int rc = sim_run_impl(sys, road, opt, out, err);
   fr__blas_serial_leave();
+  return rc;
+}
+
+int fr_sim_mode_cutoff_hz(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
+                          double *hz, fr_error *err) {
+  if (!sys || !road || !opt || !hz)
+    return fr_error_set(err, FR_EINVAL, "fr_sim_mode_cutoff_hz: NULL argument");
+  setup st;
+  int rc = setup_make(sys, road, opt, &st, NULL, 1, err);
+  *hz = rc ? 0.0 : st.info.modal.cutoff_hz;
+  setup_free(&st);
   return rc;
 }
 

@@ -156,3 +156,29 @@ int fr_modal_solve(const fr_linsys *sys, const fr_modal_options *opt, fr_modes *
   *out = m;
   return FR_OK;
 }
+
+int fr_modal_solve_to(const fr_linsys *sys, double f_hz, fr_modes **out, fr_error *err) {
+  if (!out) return fr_error_set(err, FR_EINVAL, "fr_modal_solve_to: NULL argument");
+  *out = NULL;
+  if (!sys) return fr_error_set(err, FR_EINVAL, "fr_modal_solve_to: NULL argument");
+  if (!isfinite(f_hz))
+    return fr_error_set(err, FR_EINVAL, "fr_modal_solve_to: frequency %g Hz is not finite", f_hz);
+  int n = fr_linsys_ndofs(sys);
+  fr_modal_options mo;
+  memset(&mo, 0, sizeof mo);
+  if (n <= FR_MODAL_DENSE_MAX_DOFS) {
+    mo.method = FR_EIG_DENSE;
+    return fr_modal_solve(sys, &mo, out, err);
+  }
+  for (int count = 64;; count *= 2) {
+    if (count > n) count = n;
+    mo.count = count;
+    mo.method = FR_EIG_AUTO;
+    int rc = fr_modal_solve(sys, &mo, out, err);
+    if (rc) return rc;
+    int got = fr_modes_count(*out);
+    if (got < 1 || fr_modes_frequency_hz(*out, got - 1) > f_hz || count >= n) return FR_OK;
+    fr_modes_free(*out);
+    *out = NULL;
+  }
+}

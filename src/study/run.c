@@ -57,6 +57,7 @@ typedef struct runner {
   int *order; /* cases by expected work, largest first (the work queue) */
   int next;   /* one process: next position in order to hand out */
   fr_linsys **sys; /* per study load case */
+  fr_modes **modes; /* per load case, modal method: shared by all its cases' plans */
   fr__store *store; /* rank 0 */
   fr__case_state *states;
   fr_stats_acc *acc; /* [case * nobs + o]: the adaptive metric, profiles in order */
@@ -199,6 +200,7 @@ static void case_sim_options(const runner *R, int c, int threads, fr_sim_options
   o->dt = st->dt;
   o->ci_level = st->level;
   o->threads = threads;
+  o->modes = R->modes[case_load(st, c)]; /* NULL until prepared, and for other methods */
 }
 
 /* An error of case c, prefixed with what the case is. */
@@ -480,13 +482,47 @@ static int start_batch(runner *R, int n) {
   return go;
 }
 
+/* Load case l's system and, for the modal method, its modes: one solve for
+ * all its cases, up to the highest cut-off among them (every case of the
+ * study counts, finished or not, so that a resumed run and every rank solve
+ * exactly the same modes). Before the threads start, or on an MPI rank's only
+ * thread. */
+static int prepare_load_case(runner *R, int l, fr_error *err) {
+  const fr_study *st = R->st;
+  if (!R->sys[l]) {
+    int rc = fr_fem_build(st->model, st->load_idx[l], NULL, &R->sys[l], err);
+    if (rc) return rc;
+  }
+  if (st->spectral || st->dyn_method != FR_DYN_MODAL || R->modes[l]) return FR_OK;
+  double fmax = 0.0;
+  for (int c = 0; c < R->ncases; c++) {
+    if (case_load(st, c) != l) continue;
+    fr_sim_options o;
+    case_sim_options(R, c, 1, &o);
+    double f = 0.0;
+    int rc = fr_sim_mode_cutoff_hz(R->sys[l], st->roads[case_road(st, c)], &o, &f, err);
+    if (rc) return case_error(R, c, rc, err);
+    if (f > fmax) fmax = f;
+  }
+  int rc = fr_modal_solve_to(R->sys[l], fmax, &R->modes[l], err);
+  if (rc) {
+    char msg[FR_ERROR_MESSAGE_MAX];
+    snprintf(msg, sizeof msg, "%s", err->message);
+    fr_study_case k;
+    fr_study_get_case(st, l * st->nspeeds * st->nroads, &k); /* its first case */
+    return fr_error_set(err, rc, "load case '%s': modes up to %g Hz: %s", k.load_case, fmax,
+                        msg);
+  }
+  return FR_OK;
+}
+
 /* Run case c to its end (or until told to stop) on worker W: plan it once,
  * then batch after batch on that plan. */
 static int run_case(runner *R, worker *W, int c, fr_error *err) {
   const fr_study *st = R->st;
   int l = case_load(st, c);
-  if (!R->sys[l]) { /* with MPI, a case handed out by the queue may need a new load case */
-    int rc = fr_fem_build(st->model, st->load_idx[l], NULL, &R->sys[l], err);
+  if (R->nranks > 1) { /* with MPI, a case handed out by the queue may need a new load case */
+    int rc = prepare_load_case(R, l, err);
     if (rc) return rc;
   }
   fr_sim_plan *plan = NULL;
@@ -662,6 +698,9 @@ static int prepare_store(runner *R, fr_error *err) {
 static void runner_free(runner *R) {
   if (R->sys)
     for (int l = 0; l < R->st->nload; l++) fr_linsys_free(R->sys[l]);
+  if (R->modes)
+    for (int l = 0; l < R->st->nload; l++) fr_modes_free(R->modes[l]);
+  fr__free((void *)R->modes);
   fr__free((void *)R->sys);
   fr__store_close(R->store);
   fr__free(R->states);
@@ -723,8 +762,9 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   R.acc = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1) * (size_t)(R.nobs > 0 ? R.nobs : 1),
                      sizeof *R.acc);
   R.sys = fr__calloc((size_t)st->nload, sizeof(fr_linsys *));
+  R.modes = fr__calloc((size_t)st->nload, sizeof(fr_modes *));
   R.order = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof(int));
-  if (!R.states || !R.acc || !R.sys || !R.order)
+  if (!R.states || !R.acc || !R.sys || !R.modes || !R.order)
     rc = fr_error_set(err, FR_ENOMEM, "out of memory");
   for (int c = 0; !rc && c < R.ncases * R.nobs; c++) fr_stats_init(&R.acc[c]);
   if (!rc && R.rank == 0) rc = prepare_store(&R, err);
@@ -754,7 +794,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   for (int l = 0; !rc && R.nranks == 1 && l < st->nload; l++) {
     int need = 0;
     for (int c = 0; c < R.ncases; c++) need |= !R.states[c].done && case_load(st, c) == l;
-    if (need) rc = fr_fem_build(st->model, st->load_idx[l], NULL, &R.sys[l], err);
+    if (need) rc = prepare_load_case(&R, l, err);
   }
   /* From here on every rank takes part in the end phase, so that a failure
    * on one rank (kept in first_rc) still ends the run everywhere. */

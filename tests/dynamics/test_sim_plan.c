@@ -173,5 +173,78 @@ FR_TEST(plan_bad_arguments) {
   fr_linsys_free(s);
 }
 
-FR_TEST_MAIN(plan_pieces_equal_whole_run_modal_bus, plan_pieces_equal_whole_run_newmark_quarter_car,
+/* Plans sharing one mode solve (fr_sim_options::modes), as a study's cases of
+ * one load case do: the same ensemble as each plan solving its own, to the
+ * Lanczos tolerance; and the cut-off query says how far the modes must reach. */
+FR_TEST(shared_modes_equal_own_solve) {
+  fr_linsys *s = load("examples/urban-bus.yaml", 1);
+  if (!s) return;
+  fr_error e = {0};
+  fr_road *road = NULL;
+  FR_CHECK_OK(fr_road_parse("good", &road, &e), &e);
+  fr_sim_options o;
+  fr_sim_options_init(&o);
+  o.method = FR_DYN_MODAL;
+  o.profiles = 3;
+  o.threads = 1;
+  double f40 = 0, f120 = 0;
+  o.speed_mps = 40 / 3.6;
+  FR_CHECK_OK(fr_sim_mode_cutoff_hz(s, road, &o, &f40, &e), &e);
+  o.speed_mps = 120 / 3.6;
+  FR_CHECK_OK(fr_sim_mode_cutoff_hz(s, road, &o, &f120, &e), &e);
+  /* 2 x v n_max: the default band ends at a fixed excitation frequency (v n_max) */
+  printf("  modal cut-off %g Hz at 40 km/h, %g Hz at 120 km/h\n", f40, f120);
+  FR_CHECK(f40 > 10.0 && f120 > 10.0);
+  double fmax = f40 > f120 ? f40 : f120;
+  fr_modes *modes = NULL;
+  FR_CHECK_OK(fr_modal_solve_to(s, fmax, &modes, &e), &e);
+  for (int k = 0; k < 2 && modes; k++) {
+    o.speed_mps = (k ? 120 : 40) / 3.6;
+    fr_sim *own = NULL, *shared = NULL;
+    o.modes = NULL;
+    FR_CHECK_OK(fr_sim_run(s, road, &o, &own, &e), &e);
+    o.modes = modes;
+    FR_CHECK_OK(fr_sim_run(s, road, &o, &shared, &e), &e);
+    if (own && shared) {
+      fr_sim_info a, b;
+      fr_sim_get_info(own, &a);
+      fr_sim_get_info(shared, &b);
+      FR_CHECK_REL(a.modal.cutoff_hz, k ? f120 : f40, 1e-12);
+      FR_CHECK_INT(b.modal.nmodes, a.modal.nmodes); /* the same modes kept */
+      FR_CHECK(b.modal.nmodes_total >= a.modal.nmodes_total);
+      for (int ob = 0; ob < fr_sim_nobservations(own); ob++) {
+        const double *x = fr_sim_values(own, ob, FR_SIM_AW);
+        const double *y = fr_sim_values(shared, ob, FR_SIM_AW);
+        if (!fr_sim_is_acceleration(own, ob)) continue;
+        for (int p = 0; p < 3; p++) FR_CHECK_REL(y[p], x[p], 1e-6);
+      }
+    }
+    fr_sim_free(own);
+    fr_sim_free(shared);
+  }
+  /* Modes that stop short of the cut-off, or of another system, are refused. */
+  fr_modes *few = NULL, *other = NULL;
+  FR_CHECK_OK(fr_modal_solve_to(s, 5.0, &few, &e), &e);
+  o.speed_mps = 120 / 3.6;
+  fr_sim *bad = NULL;
+  o.modes = few;
+  FR_CHECK(few && fr_modes_frequency_hz(few, fr_modes_count(few) - 1) < f120);
+  if (few && fr_modes_frequency_hz(few, fr_modes_count(few) - 1) < f120) {
+    FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
+    FR_CHECK(strstr(e.message, "not above the cut-off") != NULL);
+  }
+  fr_linsys *qc = load("examples/quarter-car.yaml", -1);
+  if (qc) FR_CHECK_OK(fr_modal_solve_to(qc, 100.0, &other, &e), &e);
+  o.modes = other;
+  FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
+  FR_CHECK(strstr(e.message, "the modes given have 2 DOFs, the system has 516") != NULL);
+  fr_modes_free(few);
+  fr_modes_free(other);
+  fr_modes_free(modes);
+  fr_linsys_free(qc);
+  fr_road_free(road);
+  fr_linsys_free(s);
+}
+
+FR_TEST_MAIN(shared_modes_equal_own_solve, plan_pieces_equal_whole_run_modal_bus, plan_pieces_equal_whole_run_newmark_quarter_car,
              plans_in_threads_equal_serial, plan_bad_arguments)

@@ -2,7 +2,7 @@
  * modal method, adaptive counts) end to end on the machine's threads; its
  * speed-up from 2 threads over 1 (cases in parallel within one process) and
  * from 2 MPI ranks over 1 (one thread per rank); and the peak memory of one
- * case with 16 and with 256 profiles (flat: the runner keeps accumulators,
+ * case with 256 and with 1024 profiles (flat: the runner keeps accumulators,
  * not profiles). Run from the source directory (scripts/bench.sh). */
 #include <libgen.h>
 #include <stdio.h>
@@ -131,15 +131,18 @@ int main(int argc, char **argv) {
    * the busiest of two ranks (work split and MPI overhead, not the load). */
   fr_bench_report("study_mpi_2_ranks_speedup_cpu_bound", b2 > 0 ? b1 / b2 : 0, "x", 1.8, 0);
 
-  /* 3. Memory: peak RSS grows by (almost) nothing from 16 to 256 profiles. */
-  double s16 = 0, s256 = 0;
+  /* 4. Memory: peak RSS grows by (almost) nothing from 256 to 1024 profiles
+   * (after a 16-profile run has made the one-time allocations: threads,
+   * caches, the first plan). */
+  double s16 = 0, s256 = 0, s1024 = 0;
   if (run_lib(dir, "mem16", 16, &s16)) return 1;
-  long r16 = maxrss_kb();
   if (run_lib(dir, "mem256", 256, &s256)) return 1;
   long r256 = maxrss_kb();
-  printf("peak RSS after 16 profiles %ld kB (%.2f s), after 256 profiles %ld kB (%.2f s)\n", r16,
-         s16, r256, s256);
-  fr_bench_report("study_peak_rss_growth_16_to_256_profiles", (double)(r256 - r16) / 1024.0, "MB",
-                  2.0, 1);
+  if (run_lib(dir, "mem1024", 1024, &s1024)) return 1;
+  long r1024 = maxrss_kb();
+  printf("peak RSS after 256 profiles %ld kB (%.2f s), after 1024 profiles %ld kB (%.2f s)\n",
+         r256, s256, r1024, s1024);
+  fr_bench_report("study_peak_rss_growth_256_to_1024_profiles",
+                  (double)(r1024 - r256) / 1024.0, "MB", 2.0, 1);
   return 0;
 }

@@ -107,11 +107,12 @@ typedef struct fr_study_run_options {
   int allow_other_build; /**< with resume: accept a store started by another build (its
                               profiles may then differ in the last digits from the ones
                               this build would have computed) */
-  int threads;         /**< 0: OpenMP default */
+  int threads;         /**< threads of this process (cases in parallel, then profiles); 0: OpenMP default */
   /** Stop cleanly when *stop becomes nonzero (signal handler): work in flight
    * is finished and committed, nothing new is started. May be NULL. */
   volatile sig_atomic_t *stop;
-  /** Called on rank 0 after every commit (from inside the run; keep it cheap). */
+  /** Called on rank 0 after every commit (from inside the run, by whichever of
+   * its threads committed, one call at a time; keep it cheap). */
   fr_study_progress_fn progress;
   void *progress_user; /**< passed to progress unchanged */
   /** Share the cases between the ranks of MPI_COMM_WORLD when MPI is
@@ -148,7 +149,7 @@ typedef struct fr_study_run_result {
  * store without resume is refused too. Returns 0 also when interrupted
  * (res->interrupted = 1). Every rank must call it. While it runs, an OpenBLAS
  * BLAS is set to one thread (multi-threaded BLAS changes the rounding with the
- * thread count; the profiles are parallel instead) and restored afterwards:
+ * thread count; cases and profiles are parallel instead) and restored afterwards:
  * do not run BLAS-heavy work in other threads of the process meanwhile.
  * opt and res may be NULL (defaults; no result). Other errors: FR_EINVAL (NULL
  * study), FR_EIO (the store cannot be read or written), errors of building and

@@ -76,9 +76,11 @@ typedef struct fr_dyn_options {
   /** modal: the system's modes solved by the caller, to use instead of solving
    * them (plans of one system at several speeds share one solve); NULL: the
    * plan solves them (fr_modal_solve_to up to its cut-off). They must be of
-   * this system and reach beyond the cut-off (a mode above it, or all of
-   * them: fr_modal_solve_to up to the highest cut-off of the plans sharing
-   * them), else FR_EINPUT; they must outlive the plan. Results then follow
+   * this system (checked: the DOF count, and the residual of K phi = lambda M
+   * phi for the first and last mode within 1e-6 of its terms) and reach beyond
+   * the cut-off (a mode above it, or all of them: fr_modal_solve_to up to the
+   * highest cut-off of the plans sharing them), else FR_EINPUT; they must
+   * outlive the plan. Results then follow
    * these modes: to round-off, the same as with the plan's own solve. */
   const fr_modes *modes;
 } fr_dyn_options;

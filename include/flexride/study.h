@@ -107,7 +107,10 @@ typedef struct fr_study_run_options {
   int allow_other_build; /**< with resume: accept a store started by another build (its
                               profiles may then differ in the last digits from the ones
                               this build would have computed) */
-  int threads;         /**< threads of this process (cases in parallel, then profiles); 0: OpenMP default */
+  int threads;         /**< threads of this process: cases in parallel, spare threads
+                            across each case's profiles (with several MPI ranks a rank runs
+                            one case at a time, its threads across the profiles); 0: OpenMP
+                            default */
   /** Stop cleanly when *stop becomes nonzero (signal handler): work in flight
    * is finished and committed, nothing new is started. May be NULL. */
   volatile sig_atomic_t *stop;

@@ -67,6 +67,41 @@ static int get_modes(fr_dyn *d, double cutoff_hz, fr_error *err) {
                         "%g Hz (solve them with fr_modal_solve_to up to the highest cut-off)",
                         total, total > 0 ? fr_modes_frequency_hz(given, total - 1) : 0.0,
                         cutoff_hz);
+  /* Of this system, not only of its size (another load case of the same model
+   * has the same DOFs and other masses): the residual of the equation
+   * K phi = lambda M phi for the first and the last mode given, relative to
+   * its terms, is round-off or the solver's tolerance (~1e-9), not O(1). */
+  fr_csc K, M;
+  fr_linsys_matrix(d->sys, FR_MAT_K, -1, &K);
+  fr_linsys_matrix(d->sys, FR_MAT_M, -1, &M);
+  double *kp = fr__calloc((size_t)d->n, sizeof(double)), *mp = fr__calloc((size_t)d->n, sizeof(double));
+  if (!kp || !mp) {
+    fr__free(kp);
+    fr__free(mp);
+    return fr_error_set(err, FR_ENOMEM, "out of memory (modal plan)");
+  }
+  int bad = -1;
+  double worst = 0.0;
+  for (int t = 0; t < 2 && bad < 0; t++) {
+    int k = t ? total - 1 : 0;
+    const double *phi = fr_modes_shape(given, k);
+    double lam = fr_modes_eigenvalue(given, k), r = 0.0, scale = 0.0;
+    fr_csc_matvec(&K, phi, kp);
+    fr_csc_matvec(&M, phi, mp);
+    for (int j = 0; j < d->n; j++) {
+      r = fmax(r, fabs(kp[j] - lam * mp[j]));
+      scale = fmax(scale, fabs(kp[j]) + fabs(lam * mp[j]));
+    }
+    worst = scale > 0.0 ? r / scale : (r > 0.0 ? INFINITY : 0.0);
+    if (!(worst <= 1e-6)) bad = k;
+  }
+  fr__free(kp);
+  fr__free(mp);
+  if (bad >= 0)
+    return fr_error_set(err, FR_EINPUT,
+                        "modal method: the modes given are not this system's (mode %d: "
+                        "|K phi - lambda M phi| is %.3g of its terms)",
+                        bad + 1, worst);
   d->modes = (fr_modes *)given; /* borrowed: never freed by the plan */
   d->own_modes = 0;
   return FR_OK;

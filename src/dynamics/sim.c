@@ -460,7 +460,7 @@ static int sim_plan_run_impl(const fr_sim_plan *plan, uint64_t first_profile, in
     }
   }
   /* Workspaces are made before the parallel region (their FFTW plans go
-   * through the planner lock, src/core/fftw_lock.c, which is cheaper outside). */
+   * through the planner lock, src/core/fftw_plan.c, which is cheaper outside). */
   /* The direct methods step FR_DYN_BATCH profiles together; batches are fixed
    * by profile index (p / batch), never by thread. */
   const int batch = opt->method == FR_DYN_MODAL ? 1 : FR_DYN_BATCH;

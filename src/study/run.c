@@ -62,7 +62,8 @@ typedef struct runner {
   fr__case_state *states;
   fr_stats_acc *acc; /* [case * nobs + o]: the adaptive metric, profiles in order */
   long long run_id;
-  long long computed;     /* this rank */
+  long long started;      /* this rank: profiles of the batches started (max_profiles) */
+  long long computed;     /* this rank: profiles of the batches computed */
   long long computed_all; /* rank 0: all ranks, as reported */
   long long stored;       /* rank 0 */
   int cases_done, cases_done_before;
@@ -73,9 +74,13 @@ typedef struct runner {
   /* Several ranks: the queue position is a counter in a window on rank 0,
    * taken with an atomic fetch-and-add, so that a rank gets its next case
    * without waiting for rank 0 to finish a batch and answer. */
+  MPI_Comm comm; /* a duplicate of MPI_COMM_WORLD for this run: a message
+                    left over (a stop a worker never read) cannot reach a later run */
   MPI_Win qwin;
   long long *qcounter;
-  int have_qwin;
+  int have_qwin, have_comm;
+  double *rbuf; /* rank 0: one received message (size known: HDR + batch values) */
+  int rbuf_len;
   /* Worker: results in flight to rank 0 (MPI_Isend), so that a send never
    * spins while rank 0 is busy with its own batch. */
   int npending;
@@ -319,34 +324,31 @@ static void send_stop(runner *R) {
   if (R->stop_sent) return;
   R->stop_sent = 1;
   int z = 0;
-  for (int r = 1; r < R->nranks; r++) MPI_Send(&z, 1, MPI_INT, r, TAG_STOP, MPI_COMM_WORLD);
+  for (int r = 1; r < R->nranks; r++) MPI_Send(&z, 1, MPI_INT, r, TAG_STOP, R->comm);
 }
 
 /* Handle one message on rank 0. */
 static void handle(runner *R, MPI_Status *stt) {
   int cnt = 0;
-  if (stt->MPI_TAG == TAG_ERROR) {
+  if (stt->MPI_TAG == TAG_ERROR) { /* a code byte and a message (fixed size: no allocation) */
+    char buf[FR_ERROR_MESSAGE_MAX + 2];
     MPI_Get_count(stt, MPI_CHAR, &cnt);
-    char *buf = fr__calloc((size_t)cnt + 1, 1);
-    MPI_Recv(buf, cnt, MPI_CHAR, stt->MPI_SOURCE, TAG_ERROR, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (cnt > (int)sizeof buf - 1) cnt = (int)sizeof buf - 1;
+    MPI_Recv(buf, (int)sizeof buf - 1, MPI_CHAR, stt->MPI_SOURCE, TAG_ERROR, R->comm,
+             MPI_STATUS_IGNORE);
+    buf[cnt > 0 ? cnt : 0] = 0;
     fr_error e = {0};
-    int code = buf && cnt > 0 ? (unsigned char)buf[0] : FR_EIO;
-    fr_error_set(&e, code, "rank %d: %s", stt->MPI_SOURCE, buf && cnt > 1 ? buf + 1 : "error");
+    int code = cnt > 0 ? (unsigned char)buf[0] : FR_EIO;
+    fr_error_set(&e, code, "rank %d: %s", stt->MPI_SOURCE, cnt > 1 ? buf + 1 : "error");
     keep_error(R, code, &e);
-    fr__free(buf);
     send_stop(R);
     return;
   }
+  /* Results and DONE: into the buffer made at the start (their size is bounded
+   * by one batch), so that receiving never fails for want of memory. */
+  double *buf = R->rbuf;
+  MPI_Recv(buf, R->rbuf_len, MPI_DOUBLE, stt->MPI_SOURCE, stt->MPI_TAG, R->comm, MPI_STATUS_IGNORE);
   MPI_Get_count(stt, MPI_DOUBLE, &cnt);
-  double *buf = fr__malloc((size_t)(cnt > 0 ? cnt : 1) * sizeof(double));
-  if (!buf) {
-    fr_error e = {0};
-    keep_error(R, fr_error_set(&e, FR_ENOMEM, "out of memory"), &e);
-    double sink;
-    MPI_Recv(&sink, 0, MPI_DOUBLE, stt->MPI_SOURCE, stt->MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    return;
-  }
-  MPI_Recv(buf, cnt, MPI_DOUBLE, stt->MPI_SOURCE, stt->MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   if (stt->MPI_TAG == TAG_DONE) {
     R->workers_done++;
     if (buf[1] != 0) R->stopped = 1;
@@ -363,14 +365,13 @@ static void handle(runner *R, MPI_Status *stt) {
       send_stop(R);
     }
   }
-  fr__free(buf);
 }
 
 static void drain(runner *R, int blocking) {
   for (;;) {
     int flag = 0;
     MPI_Status stt;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &stt);
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, R->comm, &flag, &stt);
     if (!flag && blocking) {
       /* Poll gently: a blocking MPI_Probe spins a core that the other ranks
        * (on the same machine) need for their profiles. */
@@ -387,9 +388,9 @@ static void drain(runner *R, int blocking) {
 /* MPI_Bcast that waits by polling with short sleeps: the blocking call spins
  * a core while rank 0 creates the store or finishes its last cases, and on a
  * machine with as many cores as ranks that core is a rank's. */
-static void gentle_bcast(void *buf, int count, MPI_Datatype type) {
+static void gentle_bcast(void *buf, int count, MPI_Datatype type, MPI_Comm comm) {
   MPI_Request rq;
-  MPI_Ibcast(buf, count, type, 0, MPI_COMM_WORLD, &rq);
+  MPI_Ibcast(buf, count, type, 0, comm, &rq);
   for (;;) {
     int done = 0;
     MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
@@ -400,9 +401,9 @@ static void gentle_bcast(void *buf, int count, MPI_Datatype type) {
 }
 
 /* MPI_Barrier that waits by polling with short sleeps (see gentle_bcast). */
-static void gentle_barrier(void) {
+static void gentle_barrier(MPI_Comm comm) {
   MPI_Request rq;
-  MPI_Ibarrier(MPI_COMM_WORLD, &rq);
+  MPI_Ibarrier(comm, &rq);
   for (;;) {
     int done = 0;
     MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
@@ -412,13 +413,13 @@ static void gentle_barrier(void) {
   }
 }
 
-static int worker_told_to_stop(void) {
+static int worker_told_to_stop(MPI_Comm comm) {
   int flag = 0;
   MPI_Status stt;
-  MPI_Iprobe(0, TAG_STOP, MPI_COMM_WORLD, &flag, &stt);
+  MPI_Iprobe(0, TAG_STOP, comm, &flag, &stt);
   if (flag) {
     int z;
-    MPI_Recv(&z, 1, MPI_INT, 0, TAG_STOP, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(&z, 1, MPI_INT, 0, TAG_STOP, comm, MPI_STATUS_IGNORE);
   }
   return flag;
 }
@@ -453,31 +454,32 @@ static int post_result(runner *R, const double *msg, size_t len, fr_error *err) 
   double *b = fr__malloc(len * sizeof(double));
   if (!b) return fr_error_set(err, FR_ENOMEM, "out of memory");
   memcpy(b, msg, len * sizeof(double));
-  MPI_Isend(b, (int)len, MPI_DOUBLE, 0, TAG_RESULT, MPI_COMM_WORLD, &R->pending[R->npending]);
+  MPI_Isend(b, (int)len, MPI_DOUBLE, 0, TAG_RESULT, R->comm, &R->pending[R->npending]);
   R->pending_buf[R->npending++] = b;
   return FR_OK;
 }
 #endif
 
 /* May this thread start a batch of n profiles? No once the run is stopping
- * (Ctrl-C, an error, told so by rank 0). The profiles are counted when the
- * batch starts, so that the test hook max_profiles ("stop after the batch
- * that reaches it") stops at the same count for any number of threads. */
+ * (Ctrl-C, an error, told so by rank 0) or the test hook max_profiles is
+ * reached by the batches started so far ("stop after the batch that reaches
+ * it": with whole batches of one size, the same count for any number of
+ * threads; otherwise at least that many). */
 static int start_batch(runner *R, int n) {
   pthread_mutex_lock(&R->lock);
   if (R->opt->stop && *R->opt->stop) R->stopped = 1;
-  if (R->opt->max_profiles > 0 && R->computed >= R->opt->max_profiles) R->stopped = 1;
+  if (R->opt->max_profiles > 0 && R->started >= R->opt->max_profiles) R->stopped = 1;
 #if FR_HAVE_MPI
   if (R->nranks > 1) { /* one thread per rank with MPI */
     if (R->rank == 0) {
       if (R->stopped || R->first_rc) send_stop(R);
-    } else if (worker_told_to_stop()) {
+    } else if (worker_told_to_stop(R->comm)) {
       R->stopped = 1;
     }
   }
 #endif
   int go = !R->stopped && !R->first_rc;
-  if (go) R->computed += n;
+  if (go) R->started += n;
   pthread_mutex_unlock(&R->lock);
   return go;
 }
@@ -546,6 +548,9 @@ static int run_case(runner *R, worker *W, int c, fr_error *err) {
     }
     rc = compute_batch(R, plan, c, first, n, W->vals, err);
     if (rc) break;
+    pthread_mutex_lock(&R->lock);
+    R->computed += n;
+    pthread_mutex_unlock(&R->lock);
     add_batch(R, c, n, W->vals);
     int finish = 0, converged = 0;
     decide(R, c, first + n, &finish, &converged);
@@ -605,6 +610,10 @@ static void run_local(runner *R) {
     keep_error(R, rc, &e);
   } else {
 #if FR_HAVE_OPENMP
+    /* Threads left over for the profiles need a second active level of
+     * parallelism (libgomp allows one by default); restored below. */
+    int levels = omp_get_max_active_levels();
+    if (outer > 1 && inner > 1 && levels < 2) omp_set_max_active_levels(2);
 #pragma omp parallel num_threads(outer)
 #endif
     {
@@ -622,6 +631,9 @@ static void run_local(runner *R) {
         if (r) keep_error(R, r, &ce);
       }
     }
+#if FR_HAVE_OPENMP
+    omp_set_max_active_levels(levels);
+#endif
   }
   for (int k = 0; W && k < outer; k++) worker_free(&W[k]);
   fr__free(W);
@@ -706,6 +718,10 @@ static void runner_free(runner *R) {
   fr__free(R->states);
   fr__free(R->acc);
   fr__free(R->order);
+#if FR_HAVE_MPI
+  fr__free(R->rbuf);
+  if (R->have_comm) MPI_Comm_free(&R->comm); /* collective: every rank frees here */
+#endif
   pthread_mutex_destroy(&R->lock);
 }
 
@@ -745,6 +761,10 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   if (mpi_on) {
     MPI_Comm_rank(MPI_COMM_WORLD, &R.rank);
     MPI_Comm_size(MPI_COMM_WORLD, &R.nranks);
+    if (R.nranks > 1) {
+      MPI_Comm_dup(MPI_COMM_WORLD, &R.comm);
+      R.have_comm = 1;
+    }
   }
 #endif
   int blas_threads = 0;
@@ -764,8 +784,37 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   R.sys = fr__calloc((size_t)st->nload, sizeof(fr_linsys *));
   R.modes = fr__calloc((size_t)st->nload, sizeof(fr_modes *));
   R.order = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof(int));
-  if (!R.states || !R.acc || !R.sys || !R.modes || !R.order)
+  int rbuf_ok = 1;
+#if FR_HAVE_MPI
+  if (R.nranks > 1 && R.rank == 0) {
+    R.rbuf_len = HDR + (st->spectral ? 1 : st->batch) * (R.nobs > 0 ? R.nobs : 1) *
+                           FR__STUDY_NMETRICS;
+    R.rbuf = fr__calloc((size_t)R.rbuf_len, sizeof(double));
+    rbuf_ok = R.rbuf != NULL;
+  }
+#endif
+  if (!R.states || !R.acc || !R.sys || !R.modes || !R.order || !rbuf_ok)
     rc = fr_error_set(err, FR_ENOMEM, "out of memory");
+#if FR_HAVE_MPI
+  if (R.nranks > 1) {
+    /* Every rank must round alike: a case's numbers must not depend on the
+     * rank that computes it (another flexride, or an OpenBLAS that picked
+     * other kernels on another kind of CPU, would). Checked before the store
+     * is touched. */
+    char mine[512], root[512];
+    fr__study_build_id(mine, sizeof mine);
+    memcpy(root, mine, sizeof root);
+    gentle_bcast(root, (int)sizeof root, MPI_CHAR, R.comm);
+    int differs = strcmp(root, mine) ? R.rank : R.nranks, first = R.nranks;
+    MPI_Allreduce(&differs, &first, 1, MPI_INT, MPI_MIN, R.comm);
+    if (!rc && first < R.nranks)
+      rc = fr_error_set(err, FR_EINPUT,
+                        "rank %d runs another build of flexride or of its BLAS/LAPACK than "
+                        "rank 0 ('%s'): a case's results would depend on the rank that "
+                        "computes it; run every rank on the same build and kind of machine",
+                        first, root);
+  }
+#endif
   for (int c = 0; !rc && c < R.ncases * R.nobs; c++) fr_stats_init(&R.acc[c]);
   if (!rc && R.rank == 0) rc = prepare_store(&R, err);
   int store_failed = 0; /* rank 0 could not open the store: every rank returns its error */
@@ -774,16 +823,16 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   if (R.nranks > 1) {
     /* Everybody learns whether rank 0 could open the store, then the state. */
     int code = rc;
-    gentle_bcast(&code, 1, MPI_INT);
+    gentle_bcast(&code, 1, MPI_INT, R.comm);
     if (code) {
-      MPI_Bcast(err->message, FR_ERROR_MESSAGE_MAX, MPI_CHAR, 0, MPI_COMM_WORLD);
+      MPI_Bcast(err->message, FR_ERROR_MESSAGE_MAX, MPI_CHAR, 0, R.comm);
       err->code = code;
       rc = code;
       store_failed = 1;
     } else {
-      MPI_Bcast(R.states, (int)(sizeof *R.states * (size_t)R.ncases), MPI_BYTE, 0, MPI_COMM_WORLD);
+      MPI_Bcast(R.states, (int)(sizeof *R.states * (size_t)R.ncases), MPI_BYTE, 0, R.comm);
       MPI_Bcast(R.acc, (int)(sizeof *R.acc * (size_t)R.ncases * (size_t)R.nobs), MPI_BYTE, 0,
-                MPI_COMM_WORLD);
+                R.comm);
     }
   }
 #endif
@@ -822,7 +871,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
      * the profiles (MPI is called from this thread only). */
     void *base = NULL;
     MPI_Win_allocate(R.rank == 0 ? (MPI_Aint)sizeof(long long) : 0, (int)sizeof(long long),
-                     MPI_INFO_NULL, MPI_COMM_WORLD, &base, &R.qwin);
+                     MPI_INFO_NULL, R.comm, &base, &R.qwin);
     R.qcounter = base;
     R.have_qwin = 1;
     if (R.rank == 0) { /* position 0, before anyone takes one */
@@ -830,7 +879,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
       *R.qcounter = 0;
       MPI_Win_unlock(0, R.qwin);
     }
-    gentle_barrier();
+    gentle_barrier(R.comm);
     worker W;
     fr_error we = {0};
     int wrc = worker_make(&R, R.threads, &W, &we);
@@ -857,11 +906,11 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
         char buf[FR_ERROR_MESSAGE_MAX + 1];
         buf[0] = (char)R.first_rc;
         snprintf(buf + 1, sizeof buf - 1, "%s", R.first_err.message);
-        MPI_Send(buf, (int)strlen(buf + 1) + 2, MPI_CHAR, 0, TAG_ERROR, MPI_COMM_WORLD);
+        MPI_Send(buf, (int)strlen(buf + 1) + 2, MPI_CHAR, 0, TAG_ERROR, R.comm);
       }
       reap_sends(&R, 0); /* results before DONE: rank 0 counts on the order */
       double done[3] = {(double)R.computed, (double)(R.stopped || R.first_rc), cpu_s() - R.cpu0};
-      MPI_Send(done, 3, MPI_DOUBLE, 0, TAG_DONE, MPI_COMM_WORLD);
+      MPI_Send(done, 3, MPI_DOUBLE, 0, TAG_DONE, R.comm);
     }
   }
 #endif
@@ -897,12 +946,12 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
   if (R.nranks > 1 && !store_failed) {
     /* Every rank returns the same status and result. */
     int code = rc;
-    gentle_bcast(&code, 1, MPI_INT);
-    MPI_Bcast(err->message, FR_ERROR_MESSAGE_MAX, MPI_CHAR, 0, MPI_COMM_WORLD);
+    gentle_bcast(&code, 1, MPI_INT, R.comm);
+    MPI_Bcast(err->message, FR_ERROR_MESSAGE_MAX, MPI_CHAR, 0, R.comm);
     err->code = code;
     rc = code;
     int rank = res->rank;
-    MPI_Bcast(res, (int)sizeof *res, MPI_BYTE, 0, MPI_COMM_WORLD);
+    MPI_Bcast(res, (int)sizeof *res, MPI_BYTE, 0, R.comm);
     res->rank = rank;
     /* Last: collective, and no rank may still be sending results to rank 0. */
     if (R.have_qwin) MPI_Win_free(&R.qwin);

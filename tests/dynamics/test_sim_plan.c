@@ -238,6 +238,15 @@ FR_TEST(shared_modes_equal_own_solve) {
   o.modes = other;
   FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
   FR_CHECK(strstr(e.message, "the modes given have 2 DOFs, the system has 516") != NULL);
+  /* The modes of another load case: the same DOFs, other masses. */
+  fr_linsys *empty = load("examples/urban-bus.yaml", 0);
+  fr_modes *theirs = NULL;
+  if (empty) FR_CHECK_OK(fr_modal_solve_to(empty, fmax, &theirs, &e), &e);
+  o.modes = theirs;
+  FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
+  FR_CHECK(strstr(e.message, "the modes given are not this system's (mode 1:") != NULL);
+  fr_modes_free(theirs);
+  fr_linsys_free(empty);
   fr_modes_free(few);
   fr_modes_free(other);
   fr_modes_free(modes);

@@ -17,7 +17,7 @@ static void run_into(const fr_study *st, const char *db, int threads, const char
 }
 
 FR_TEST(threads_one_and_two_identical) {
-  char dir[1024], text[4096], db1[1200], db2[1200], e1[1200], e2[1200];
+  char dir[1024], text[4096], db1[1200], db2[1200], e1[1200], e2[1200], db5[1200], e5[1200];
   st_dir("determinism-threads", dir, sizeof dir);
   st_qc_study(text, sizeof text, "[50, 90]", "[good, iso:C]",
               "{target: 0.04, min: 4, max: 24, batch: 4}", 11);
@@ -31,8 +31,14 @@ FR_TEST(threads_one_and_two_identical) {
   snprintf(e1, sizeof e1, "%s/t1", dir);
   snprintf(e2, sizeof e2, "%s/t2", dir);
   run_into(st, db1, 1, e1);
-  run_into(st, db2, 2, e2);
+  run_into(st, db2, 2, e2); /* two cases at a time */
   FR_CHECK(st_same_exports(e1, e2));
+  /* 9 threads on 4 cases: 4 at a time, 2 threads across each one's profiles
+   * (nested parallelism), more threads than this machine has cores. */
+  snprintf(db5, sizeof db5, "%s/t9.db", dir);
+  snprintf(e5, sizeof e5, "%s/t9", dir);
+  run_into(st, db5, 9, e5);
+  FR_CHECK(st_same_exports(e1, e5));
   /* Not vacuous: there are per-profile rows and they vary. */
   char pc[1300];
   snprintf(pc, sizeof pc, "%s/profiles.csv", e1);

@@ -51,3 +51,19 @@ for s in s bus; do
   done
 done
 echo "ok: identical exports for 1/2 threads and 1/2 ranks"
+# Ranks that would round differently are refused before a store exists: rank 1
+# made to pick other OpenBLAS kernels, as on a cluster of mixed CPUs.
+set +e
+OMP_NUM_THREADS=1 "$mpirun" --oversubscribe -n 1 "$prog" study "$dir/s.yaml" --db "$dir/mixed.db" \
+  --quiet : -n 1 -x OPENBLAS_CORETYPE=Prescott "$prog" study "$dir/s.yaml" --db "$dir/mixed.db" \
+  --quiet > "$dir/mixed.out" 2>&1
+rc=$?
+set -e
+if [ $rc -eq 0 ]; then
+  echo "skip: OPENBLAS_CORETYPE does not change this BLAS (not a DYNAMIC_ARCH OpenBLAS)"
+else
+  grep -q "rank 1 runs another build of flexride or of its BLAS/LAPACK than rank 0" "$dir/mixed.out" ||
+    { echo "mixed builds: unexpected failure:"; cat "$dir/mixed.out"; exit 1; }
+  test ! -e "$dir/mixed.db" || { echo "mixed builds: a store was created"; exit 1; }
+  echo "ok: ranks of different BLAS builds refused, no store written"
+fi

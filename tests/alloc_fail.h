@@ -5,7 +5,10 @@
  * fails the k-th allocation (1-based; k <= 0: none fail, count only) made
  * through the library's allocator (fr_set_allocator), counts every allocation
  * (fr_test_alloc.calls) and the blocks still live (fr_test_alloc.live), so a
- * test can check that an error path returned FR_ENOMEM and leaked nothing. */
+ * test can check that an error path returned FR_ENOMEM and leaked nothing.
+ * The counters are updated atomically, so the library may allocate from
+ * several threads (a study running cases in parallel); which allocation is
+ * the k-th then depends on the threads' timing. */
 #ifndef FR_TEST_ALLOC_FAIL_H
 #define FR_TEST_ALLOC_FAIL_H
 
@@ -21,23 +24,25 @@ static struct {
 
 static void *fr__ta_malloc(size_t n, void *user) {
   (void)user;
-  if (++fr_test_alloc.calls == fr_test_alloc.fail_at) return NULL;
+  if (__atomic_add_fetch(&fr_test_alloc.calls, 1, __ATOMIC_RELAXED) == fr_test_alloc.fail_at)
+    return NULL;
   void *p = malloc(n);
-  if (p) fr_test_alloc.live++;
+  if (p) __atomic_add_fetch(&fr_test_alloc.live, 1, __ATOMIC_RELAXED);
   return p;
 }
 
 static void *fr__ta_realloc(void *p, size_t n, void *user) {
   (void)user;
-  if (++fr_test_alloc.calls == fr_test_alloc.fail_at) return NULL;
+  if (__atomic_add_fetch(&fr_test_alloc.calls, 1, __ATOMIC_RELAXED) == fr_test_alloc.fail_at)
+    return NULL;
   void *q = realloc(p, n);
-  if (q && !p) fr_test_alloc.live++;
+  if (q && !p) __atomic_add_fetch(&fr_test_alloc.live, 1, __ATOMIC_RELAXED);
   return q;
 }
 
 static void fr__ta_free(void *p, void *user) {
   (void)user;
-  if (p) fr_test_alloc.live--;
+  if (p) __atomic_sub_fetch(&fr_test_alloc.live, 1, __ATOMIC_RELAXED);
   free(p);
 }
 

@@ -1,9 +1,10 @@
 /* flexride study — the runner. One process runs its cases from a work queue
  * (largest expected work first): with T threads, up to T cases at once, one
  * thread each (fewer cases than threads: the threads left over run the
- * profiles of a batch). Between MPI ranks the same queue lives on rank 0,
- * which hands each case to whichever rank asks next; a rank runs one case at
- * a time with its threads across the profiles. A case is planned once
+ * profiles of a batch). Between MPI ranks the ranks share the same queue: its
+ * position is a counter on rank 0 that each rank advances atomically when it
+ * is free; a rank runs one case at a time with its threads across the
+ * profiles, and rank 0 alone writes the store. A case is planned once
  * (fr_sim_plan_new: modes, filters, road synthesis) and advanced batch by
  * batch on that plan (fr_sim_plan_run).
  *
@@ -36,8 +37,8 @@
  * a run's plan (the ARPACK / LAPACK mode solve in fr_dyn_create) with the
  * thread count: the bus's results then differ in the 14th digit between
  * OMP_NUM_THREADS=1 and 2. A study promises bit-identical results for any
- * thread count, so it runs BLAS on one thread (the profiles are parallel
- * instead) and restores the caller's setting at the end. Weak symbols: with
+ * thread count, so it runs BLAS on one thread (cases and profiles are
+ * parallel instead) and restores the caller's setting at the end. Weak symbols: with
  * another BLAS they are absent and nothing is done. This is process-wide
  * state, documented at fr_study_run. */
 #if defined(__GNUC__)
@@ -47,8 +48,9 @@ extern int openblas_get_num_threads(void) __attribute__((weak));
 #endif
 
 enum { TAG_RESULT = 701, TAG_DONE = 702, TAG_ERROR = 703, TAG_STOP = 704 };
-enum { HDR = 5 };
-#define FR__STUDY_MAX_PENDING 64 /* case, first, n, finish, converged (as doubles: exact integers) */
+enum { HDR = 5 }; /* a result message's header: case, first, n, finish, converged (as
+                     doubles: exact integers), then the batch's values */
+#define FR__STUDY_MAX_PENDING 64 /* a worker's result sends in flight */
 
 typedef struct runner {
   const fr_study *st;
@@ -95,9 +97,8 @@ typedef struct runner {
   pthread_mutex_t lock;
 } runner;
 
-/* One thread's case in progress: its plan (made at the case's first batch,
- * freed at its end) and one batch of values, with HDR header slots before
- * them for the MPI message. */
+/* One thread's buffers: one batch of values, with HDR header slots before
+ * them for the MPI message (the case's plan lives in run_case). */
 typedef struct worker {
   int threads;        /* threads across the profiles of a batch */
   int bmax;           /* values of at most bmax profiles */

@@ -150,7 +150,7 @@ int fr_cmd_frf(int argc, char **argv) {
     if (fr_modal_solve(sys, &mo, &modes, &err)) goto fail;
     fo.modes = modes;
   }
-  if (fr_frf_create(sys, &fo, &plan, &err)) goto fail;
+  if (fr_frf_new(sys, &fo, &plan, &err)) goto fail;
   FILE *f = stdout;
   if (out) {
     if (fr_outfile_open(out, &of, &err)) goto fail;

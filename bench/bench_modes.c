@@ -55,7 +55,7 @@ static fr_linsys *lattice(int n) {
   fr_linsys *s = NULL;
   unsigned long long st = 99;
 #define URAND() (st = st * 6364136223846793005ULL + 1442695040888963407ULL, (double)(st >> 11) / 9007199254740992.0)
-  fr_linsys_create(n, &s, &err);
+  fr_linsys_new(n, &s, &err);
   double t[2] = {1, -1};
   for (int i = 0; i < n; i++) {
     fr_linsys_add(s, FR_MAT_M, -1, i, i, 1.0 + URAND(), &err);

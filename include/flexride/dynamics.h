@@ -22,7 +22,7 @@
  *  - Output o at step n is sum_j coef_oj q_j with q = u, u' or u'' per the
  *    output's quantity (absolute quantities: u is measured from equilibrium).
  *
- * Plan once, run many: fr_dyn_create factorises the effective stiffness
+ * Plan once, run many: fr_dyn_new factorises the effective stiffness
  * (Newmark/HHT) or solves the modes (modal) once; fr_dyn_run may be called
  * from many threads on one plan, each with its own fr_dyn_workspace.
  */
@@ -59,7 +59,7 @@ FR_API const char *fr_dyn_method_name(fr_dyn_method m);
  * failure). Another word or NULL: FR_EINPUT naming the valid words. */
 FR_API int fr_dyn_method_parse(const char *s, fr_dyn_method *out, fr_error *err);
 
-/** Options of fr_dyn_create(); start from fr_dyn_options_init(). */
+/** Options of fr_dyn_new(); start from fr_dyn_options_init(). */
 typedef struct fr_dyn_options {
   fr_dyn_method method; /**< integration method (0: Newmark) */
   double speed_mps;   /**< vehicle speed, m/s; > 0 */
@@ -95,7 +95,7 @@ FR_API void fr_dyn_options_init(fr_dyn_options *opt);
 FR_API double fr_dyn_auto_dt(double f_band_hz, fr_weighting w);
 
 /** An integration plan (opaque): the system, the step and the factor
- * (Newmark/HHT) or the retained modes (modal). Made by fr_dyn_create(), owned by
+ * (Newmark/HHT) or the retained modes (modal). Made by fr_dyn_new(), owned by
  * the caller, freed with fr_dyn_free(); read-only after creation, so threads
  * may share it. */
 typedef struct fr_dyn fr_dyn;
@@ -111,7 +111,7 @@ typedef struct fr_dyn_workspace fr_dyn_workspace;
  * among the retained ones), errors of the factorisation (fr_chol_factor) or of
  * the modal solve (fr_modal_solve), FR_ENOMEM. A time step coarser than 10 per
  * period of f_band_hz is a warning (fr_dyn_warning()). */
-FR_API int fr_dyn_create(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out,
+FR_API int fr_dyn_new(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out,
                          fr_error *err);
 /** Free a plan, its factors and modes (NULL ok); not the system. */
 FR_API void fr_dyn_free(fr_dyn *d);
@@ -120,7 +120,7 @@ FR_API void fr_dyn_free(fr_dyn *d);
 FR_API double fr_dyn_dt(const fr_dyn *d);
 /** The plan's integration method. */
 FR_API fr_dyn_method fr_dyn_get_method(const fr_dyn *d);
-/** The system the plan integrates (the caller's, as given to fr_dyn_create()). */
+/** The system the plan integrates (the caller's, as given to fr_dyn_new()). */
 FR_API const fr_linsys *fr_dyn_system(const fr_dyn *d);
 /** Wheelbase x_max - x_min over the inputs, m. */
 FR_API double fr_dyn_wheelbase(const fr_dyn *d);
@@ -279,7 +279,7 @@ typedef struct fr_sim fr_sim;
  * profiles must be 1 and its x range must cover the run. Errors FR_EINPUT
  * with a sentence naming the option. sys and road are only read; *out
  * receives the result, owned by the caller (fr_sim_free()), NULL on failure.
- * Other errors: FR_EINVAL (a NULL argument), those of fr_dyn_create(), of the
+ * Other errors: FR_EINVAL (a NULL argument), those of fr_dyn_new(), of the
  * road synthesis and of the comfort plan, FR_ENUMERIC (a numerical failure
  * during a run), FR_ENOMEM. */
 FR_API int fr_sim_run(const fr_linsys *sys, const fr_road *road, const fr_sim_options *opt,
@@ -288,7 +288,7 @@ FR_API int fr_sim_run(const fr_linsys *sys, const fr_road *road, const fr_sim_op
 FR_API void fr_sim_free(fr_sim *s);
 
 /** A Monte Carlo plan (opaque): what the profiles of one ensemble share — the
- * integration plan (factor or modes, fr_dyn_create), the road synthesis plan,
+ * integration plan (factor or modes, fr_dyn_new), the road synthesis plan,
  * the weighting filters, the run geometry — made once by fr_sim_plan_new() and
  * run on any range of profile indices by fr_sim_plan_run(). Planning is the
  * costly part for short runs (modes and filters: as much as ~10 profiles of the

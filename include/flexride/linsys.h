@@ -19,7 +19,7 @@
  *    part: "driver seat", "frame bending", ...). Per-group matrices sum to the
  *    totals; modal analysis uses them for energy shares.
  *
- * Build with fr_linsys_create, the fr_linsys_add_* calls and fr_linsys_finalize;
+ * Build with fr_linsys_new, the fr_linsys_add_* calls and fr_linsys_finalize;
  * read with the accessors. After finalize the object is immutable and may be
  * shared by any number of threads.
  *
@@ -38,7 +38,7 @@
 extern "C" {
 #endif
 
-/** The linear system (opaque): built by fr_linsys_create(), the
+/** The linear system (opaque): built by fr_linsys_new(), the
  * fr_linsys_add_*() calls and fr_linsys_finalize(); owned by its creator and
  * released with fr_linsys_free(). Read-only and thread-shareable after finalize. */
 typedef struct fr_linsys fr_linsys;
@@ -118,7 +118,7 @@ typedef struct fr_node_dofs {
 /** A system of n DOFs (n > 0, else FR_EINVAL), all of kind FR_DOF_LUMPED
  * until set. *out receives the new system (NULL on failure); the caller owns
  * it and frees it with fr_linsys_free(). */
-FR_API int fr_linsys_create(int n, fr_linsys **out, fr_error *err);
+FR_API int fr_linsys_new(int n, fr_linsys **out, fr_error *err);
 /** Free a system and everything it owns (every string, array and matrix view
  * read from it becomes invalid). NULL is accepted. */
 FR_API void fr_linsys_free(fr_linsys *sys);
@@ -185,7 +185,7 @@ FR_API int fr_linsys_matrix(const fr_linsys *sys, fr_matrix_id which, int group,
 FR_API fr_dof_kind fr_linsys_dof_kind(const fr_linsys *sys, int dof);
 /** Label of a DOF, "" when none was set. */
 FR_API const char *fr_linsys_dof_label(const fr_linsys *sys, int dof);
-/** The index a DOF had at fr_linsys_create() time (identity before finalize). */
+/** The index a DOF had at fr_linsys_new() time (identity before finalize). */
 FR_API int fr_linsys_original_dof(const fr_linsys *sys, int dof);
 
 /** Number of energy groups. */

@@ -75,7 +75,7 @@ FR_API int fr_modal_solve(const fr_linsys *sys, const fr_modal_options *opt, fr_
  * system has none above): the dense solver up to FR_MODAL_DENSE_MAX_DOFS DOFs,
  * otherwise the lowest 64, 128, 256, ... modes (FR_EIG_AUTO) until one lies
  * above f_hz, so that a truncation at f_hz can say which mode it drops. What
- * the modal time integration solves (fr_dyn_create), and what a caller
+ * the modal time integration solves (fr_dyn_new), and what a caller
  * sharing modes between plans (fr_dyn_options::modes) should solve, to the
  * highest cut-off among them. *out as for fr_modal_solve(); errors as
  * fr_modal_solve(), and FR_EINVAL for a NULL argument or f_hz not finite. */

@@ -33,7 +33,7 @@ extern "C" {
 /* ---- frequency response functions ---- */
 
 /** A frequency-response plan for one linear system (opaque): made by
- * fr_frf_create(), freed with fr_frf_free(). It holds its own scratch, so
+ * fr_frf_new(), freed with fr_frf_free(). It holds its own scratch, so
  * evaluating is not thread-safe: use one plan per thread. */
 typedef struct fr_frf fr_frf;
 
@@ -54,7 +54,7 @@ typedef enum fr_modal_damping {
   FR_MODAL_DAMPING_CLASSICAL = 1
 } fr_modal_damping;
 
-/** Options of fr_frf_create(); a zero-initialised struct means direct, coupled, default dense limit. */
+/** Options of fr_frf_new(); a zero-initialised struct means direct, coupled, default dense limit. */
 typedef struct fr_frf_options {
   fr_frf_method method;     /**< direct (default) or modal */
   const fr_modes *modes;    /**< FR_FRF_MODAL: M-normalised modes of the same system
@@ -70,7 +70,7 @@ typedef struct fr_frf_options {
  * unfinalized system, no tyre inputs, unknown method, modal method without
  * modes or with modes of another size), FR_ENUMERIC (UMFPACK analysis failed),
  * FR_ENOMEM. */
-FR_API int fr_frf_create(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out,
+FR_API int fr_frf_new(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out,
                          fr_error *err);
 /** Free a plan (NULL ok). */
 FR_API void fr_frf_free(fr_frf *f);
@@ -169,7 +169,7 @@ typedef struct fr_spectral_obs {
 /** Solve for every output of sys (finalized, with tyre inputs). *out is owned
  * by the caller (NULL on failure). Errors: FR_EINVAL for bad options, a NULL
  * argument, or an excitation returning a negative or non-finite PSD or a
- * coherence outside [0, 1]; the errors of fr_frf_create() and fr_frf_eval();
+ * coherence outside [0, 1]; the errors of fr_frf_new() and fr_frf_eval();
  * FR_ENOMEM. */
 FR_API int fr_spectral_solve(const fr_linsys *sys, const fr_spectral_excitation *exc,
                              const fr_spectral_options *opt, fr_spectral **out, fr_error *err);

@@ -8,7 +8,7 @@
 #include "core.h"
 #include "linsys_impl.h"
 
-int fr_linsys_create(int n, fr_linsys **out, fr_error *err) {
+int fr_linsys_new(int n, fr_linsys **out, fr_error *err) {
   *out = NULL;
   if (n <= 0) return fr_error_set(err, FR_EINVAL, "linear system: %d DOFs (must be > 0)", n);
   fr_linsys *s = fr__calloc(1, sizeof *s);

@@ -153,9 +153,9 @@ static int setup_direct(fr_dyn *d, fr_error *err) {
   return 0;
 }
 
-static int dyn_create_impl(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out, fr_error *err) {
+static int dyn_new_impl(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out, fr_error *err) {
   *out = NULL;
-  if (!sys || !opt) return fr_error_set(err, FR_EINVAL, "fr_dyn_create: NULL argument");
+  if (!sys || !opt) return fr_error_set(err, FR_EINVAL, "fr_dyn_new: NULL argument");
   if (!(opt->speed_mps > 0.0) || !isfinite(opt->speed_mps))
     return fr_error_set(err, FR_EINPUT, "speed must be positive (got %g m/s)", opt->speed_mps);
   if (!(opt->f_band_hz > 0.0) || !isfinite(opt->f_band_hz))
@@ -295,9 +295,9 @@ void fr_dyn_workspace_free(fr_dyn_workspace *w) {
 
 /* Public entry points run BLAS single-threaded so that results do not depend
  * on OpenBLAS's thread count (src/core/blas_threads.c). */
-int fr_dyn_create(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out, fr_error *err) {
+int fr_dyn_new(const fr_linsys *sys, const fr_dyn_options *opt, fr_dyn **out, fr_error *err) {
   fr__blas_serial_enter();
-  int rc = dyn_create_impl(sys, opt, out, err);
+  int rc = dyn_new_impl(sys, opt, out, err);
   fr__blas_serial_leave();
   return rc;
 }

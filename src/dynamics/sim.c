@@ -207,7 +207,7 @@ static int setup_make(const fr_linsys *sys, const fr_road *road, const fr_sim_op
     st->info.modal.cutoff_hz = fr__dyn_cutoff_hz(&dop);
     return 0;
   }
-  int rc = fr_dyn_create(sys, &dop, &st->dyn, err);
+  int rc = fr_dyn_new(sys, &dop, &st->dyn, err);
   if (rc) return rc;
   for (int i = 0; i < fr_dyn_nwarnings(st->dyn); i++) sim_warn(warn_to, "%s", fr_dyn_warning(st->dyn, i));
   double dt = fr_dyn_dt(st->dyn);

@@ -410,7 +410,7 @@ int fr_fem_build(const fr_model *model, int load_case, const fr_fem_options *opt
   if ((rc = fr__fem_layout_make(model, opt, &lay, err))) return rc;
   build_ctx c = {model, &lay, NULL, -1, -1, 0, 0, err};
   if ((rc = frame_damping(model, &c.alpha, &c.beta, err))) goto done;
-  if ((rc = fr_linsys_create(lay.ndofs, &c.sys, err))) goto done;
+  if ((rc = fr_linsys_new(lay.ndofs, &c.sys, err))) goto done;
   if (model->nmembers > 0 || model->npoint_masses > 0) {
     if ((rc = fr_linsys_group(c.sys, FR__GROUP_BENDING, &c.g_bend, err))) goto done;
   }

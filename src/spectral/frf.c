@@ -214,7 +214,7 @@ static int setup_modal(fr_frf *f, const fr_frf_options *opt, fr_error *err) {
   return FR_OK;
 }
 
-static int frf_create_impl(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out, fr_error *err) {
+static int frf_new_impl(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out, fr_error *err) {
   *out = NULL;
   fr_frf_options def = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, 0};
   if (!opt) opt = &def;
@@ -472,9 +472,9 @@ int fr_frf_eval(fr_frf *f, double omega, double *h, double *q, fr_error *err) {
 
 /* Public entry points run BLAS single-threaded so that results do not depend
  * on OpenBLAS's thread count (src/core/blas_threads.c). */
-int fr_frf_create(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out, fr_error *err) {
+int fr_frf_new(const fr_linsys *sys, const fr_frf_options *opt, fr_frf **out, fr_error *err) {
   fr__blas_serial_enter();
-  int rc = frf_create_impl(sys, opt, out, err);
+  int rc = frf_new_impl(sys, opt, out, err);
   fr__blas_serial_leave();
   return rc;
 }

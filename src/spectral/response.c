@@ -191,10 +191,10 @@ static int spectral_solve_impl(const fr_linsys *sys, const fr_spectral_excitatio
 
   fr_frf *ftot = NULL, *fmod = NULL;
   fr_frf_options fo = {opt->method, opt->modes, opt->damping, 0};
-  if ((rc = fr_frf_create(sys, &fo, &ftot, err))) return rc;
+  if ((rc = fr_frf_new(sys, &fo, &ftot, err))) return rc;
   if (opt->modes && opt->method != FR_FRF_MODAL) {
     fr_frf_options mo = {FR_FRF_MODAL, opt->modes, opt->damping, 0};
-    if ((rc = fr_frf_create(sys, &mo, &fmod, err))) {
+    if ((rc = fr_frf_new(sys, &mo, &fmod, err))) {
       fr_frf_free(ftot);
       return rc;
     }

@@ -34,7 +34,7 @@
 
 /* OpenBLAS splits large BLAS calls between threads (as many as
  * OMP_NUM_THREADS / OPENBLAS_NUM_THREADS say), which changes the rounding of
- * a run's plan (the ARPACK / LAPACK mode solve in fr_dyn_create) with the
+ * a run's plan (the ARPACK / LAPACK mode solve in fr_dyn_new) with the
  * thread count: the bus's results then differ in the 14th digit between
  * OMP_NUM_THREADS=1 and 2. A study promises bit-identical results for any
  * thread count, so it runs BLAS on one thread (cases and profiles are

@@ -15,7 +15,7 @@ static double entry(const fr_csc *a, int i, int j) {
 FR_TEST(assembly_and_removal) {
   fr_error err = {0};
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(3, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(3, &s, &err), &err);
   int g = -1;
   FR_CHECK_OK(fr_linsys_group(s, "body", &g, &err), &err);
   FR_CHECK_OK(fr_linsys_add(s, FR_MAT_M, g, 0, 0, 400.0, &err), &err);
@@ -59,7 +59,7 @@ FR_TEST(assembly_and_removal) {
 FR_TEST(rejects_non_finite) {
   fr_error err = {0};
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(1, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(1, &s, &err), &err);
   FR_CHECK_INT(fr_linsys_add(s, FR_MAT_K, -1, 0, 0, INFINITY, &err), FR_ENUMERIC);
   FR_CHECK_INT(fr_linsys_add(s, FR_MAT_K, -1, 0, 1, 1.0, &err), FR_EINVAL);
   fr_linsys_free(s);

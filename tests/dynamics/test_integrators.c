@@ -15,7 +15,7 @@ static const double PI = 3.14159265358979323846;
 static fr_linsys *sdof(double m, double k, double c) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  fr_linsys_create(1, &s, &e);
+  fr_linsys_new(1, &s, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, m, &e);
   fr_linsys_add_input(s, "tyre", "front", 0, k, c, 0.0, FR_TRACK_LEFT, -1, &e);
   int dof = 0;
@@ -33,7 +33,7 @@ static fr_linsys *half_car(double wheelbase, double beta) {
   /* beta > 0: every damper is beta times its spring (C = beta K, classical). */
   fr_error e = {0};
   fr_linsys *s = NULL;
-  fr_linsys_create(5, &s, &e);
+  fr_linsys_new(5, &s, &e);
   double a = 0.45 * wheelbase, b = wheelbase - a; /* CG to front / rear axle */
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, 6000.0, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 1, 1, 6000.0 * 0.3 * wheelbase * wheelbase, &e);
@@ -129,7 +129,7 @@ static void base_motion_case(fr_dyn_method method) {
   fr_error e = {0};
   fr_dyn *d = NULL;
   fr_dyn_workspace *ws = NULL;
-  FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+  FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
   FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
   size_t nsteps = (size_t)(22.0 / o.dt);
   double *y = calloc(2 * nsteps, sizeof(double));
@@ -181,7 +181,7 @@ static double newmark_period(double dt, double *energy_drift) {
   fr_error e = {0};
   fr_dyn *d = NULL;
   fr_dyn_workspace *ws = NULL;
-  FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+  FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
   FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
   size_t nsteps = (size_t)(40.5 / dt);
   double *y = calloc(2 * nsteps, sizeof(double));
@@ -238,7 +238,7 @@ FR_TEST(newmark_period_error_order) {
 FR_TEST(newmark_energy_conservation) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  fr_linsys_create(2, &s, &e);
+  fr_linsys_new(2, &s, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, 300.0, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 1, 1, 40.0, &e);
   int dd[2] = {0, 1};
@@ -265,7 +265,7 @@ FR_TEST(newmark_energy_conservation) {
   o.dt = 1e-3;
   fr_dyn *d = NULL;
   fr_dyn_workspace *ws = NULL;
-  FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+  FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
   FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
   /* The slowest mode's period: ~1.3 s; run 20 of them. */
   size_t nsteps = 26000;
@@ -365,7 +365,7 @@ FR_TEST(wheel_delay_single_bump) {
     fr_error e = {0};
     fr_dyn *d = NULL;
     fr_dyn_workspace *ws = NULL;
-    FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+    FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
     FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
     size_t nsteps = (size_t)(1.2 / o.dt);
     double *tf = calloc(2 * nsteps, sizeof(double));
@@ -409,7 +409,7 @@ static void half_car_rms(double beta, int diagonal, double *rms, double *couplin
     fr_error e = {0};
     fr_dyn *d = NULL;
     fr_dyn_workspace *ws = NULL;
-    FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+    FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
     FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
     if (m == 1) {
       fr_dyn_modal_info mi;
@@ -476,7 +476,7 @@ FR_TEST(batch_equals_single) {
     fr_error e = {0};
     fr_dyn *d = NULL;
     fr_dyn_workspace *ws = NULL;
-    FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+    FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
     FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);
     size_t nsteps = 4000;
     double *y1 = calloc(3 * nsteps, sizeof(double)), *yb = calloc(3 * nsteps, sizeof(double));
@@ -514,10 +514,10 @@ FR_TEST(dyn_errors) {
   o.f_band_hz = 10.0;
   fr_error e = {0};
   fr_dyn *d = NULL;
-  FR_CHECK_INT(fr_dyn_create(s, &o, &d, &e), FR_EINPUT);
+  FR_CHECK_INT(fr_dyn_new(s, &o, &d, &e), FR_EINPUT);
   FR_CHECK(d == NULL);
   o.speed_mps = 10.0;
-  FR_CHECK_OK(fr_dyn_create(s, &o, &d, &e), &e);
+  FR_CHECK_OK(fr_dyn_new(s, &o, &d, &e), &e);
   FR_CHECK_REL(fr_dyn_dt(d), 0.01, 1e-12); /* automatic: 10 steps per period of 10 Hz */
   fr_dyn_workspace *ws = NULL;
   FR_CHECK_OK(fr_dyn_workspace_new(d, &ws, &e), &e);

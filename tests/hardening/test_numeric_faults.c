@@ -15,7 +15,7 @@
 static fr_linsys *unstable(void) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(1, &s, &e), &e);
+  FR_CHECK_OK(fr_linsys_new(1, &s, &e), &e);
   FR_CHECK_OK(fr_linsys_add(s, FR_MAT_M, -1, 0, 0, 1.0, &e), &e);
   FR_CHECK_OK(fr_linsys_add(s, FR_MAT_K, -1, 0, 0, -1e6, &e), &e);
   FR_CHECK_OK(fr_linsys_add_input(s, "tyre", "front", 0, 1e3, 0.0, 0.0, FR_TRACK_LEFT, -1, &e), &e);

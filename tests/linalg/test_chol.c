@@ -16,7 +16,7 @@ static double urand(void) {
 /* Random banded symmetric K (diagonally dominant, so SPD) and diagonal M, via linsys. */
 static fr_linsys *banded(int n, int band, fr_error *err) {
   fr_linsys *s = NULL;
-  if (fr_linsys_create(n, &s, err)) return NULL;
+  if (fr_linsys_new(n, &s, err)) return NULL;
   for (int i = 0; i < n; i++) {
     double rowsum = 0;
     for (int j = i + 1; j <= i + band && j < n; j++) {
@@ -120,7 +120,7 @@ FR_TEST(not_positive_definite_names_column) {
   fr_error err = {0};
   int n = 40, bad = 17;
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(n, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(n, &s, &err), &err);
   for (int i = 0; i < n; i++) fr_linsys_add(s, FR_MAT_K, -1, i, i, i == bad ? -1.0 : 1.0, &err);
   /* couple neighbours weakly so the pattern is not trivial */
   for (int i = 0; i + 1 < n; i++)
@@ -147,7 +147,7 @@ FR_TEST(not_positive_definite_names_column) {
 
   /* Singular (all-zero column) under LDL^T: zero pivot named. */
   fr_linsys *z = NULL;
-  FR_CHECK_OK(fr_linsys_create(3, &z, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(3, &z, &err), &err);
   fr_linsys_add(z, FR_MAT_K, -1, 0, 0, 1.0, &err);
   fr_linsys_add(z, FR_MAT_K, -1, 1, 1, 1.0, &err);
   fr_linsys_add(z, FR_MAT_K, -1, 1, 2, 1.0, &err);

@@ -14,7 +14,7 @@
 
 static fr_linsys *chain(int n, fr_error *err) {
   fr_linsys *s = NULL;
-  if (fr_linsys_create(n, &s, err)) return NULL;
+  if (fr_linsys_new(n, &s, err)) return NULL;
   int g1, g2;
   fr_linsys_group(s, "frame bending", &g1, err);
   fr_linsys_group(s, "seat", &g2, err);

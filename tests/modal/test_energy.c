@@ -9,7 +9,7 @@
 static fr_linsys *quarter_car(double ms, double mu, double ks, double kt, fr_error *err) {
   fr_linsys *s = NULL;
   int gb, gs, gt;
-  if (fr_linsys_create(2, &s, err)) return NULL;
+  if (fr_linsys_new(2, &s, err)) return NULL;
   fr_linsys_group(s, "body", &gb, err);
   fr_linsys_group(s, "suspension", &gs, err);
   fr_linsys_group(s, "tyres", &gt, err);
@@ -82,7 +82,7 @@ static double gz(int b) { return 0.5 * (double)(b - 1); }
 static fr_linsys *toy_vehicle(double seat_k, fr_error *err) {
   int n = seat_k > 0 ? NF + 5 : NF; /* seat_k = 0: the bare free frame */
   fr_linsys *s = NULL;
-  if (fr_linsys_create(n, &s, err)) return NULL;
+  if (fr_linsys_new(n, &s, err)) return NULL;
   int gf, gfs, grs, gt, gseat;
   fr_linsys_group(s, "frame bending", &gf, err);
   fr_linsys_group(s, "front suspension", &gfs, err);

@@ -21,7 +21,7 @@ static double urand(void) {
 static fr_linsys *lattice(int nx, int nz, int grounded, fr_error *err) {
   int n = nx * nz;
   fr_linsys *s = NULL;
-  if (fr_linsys_create(n, &s, err)) return NULL;
+  if (fr_linsys_new(n, &s, err)) return NULL;
   for (int a = 0; a < nx; a++)
     for (int b = 0; b < nz; b++) {
       int i = a * nz + b;

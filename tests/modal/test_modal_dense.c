@@ -24,7 +24,7 @@ FR_TEST(sdof_exact) {
   fr_error err = {0};
   fr_linsys *s = NULL;
   double m = 2.5, k = 1234.5;
-  FR_CHECK_OK(fr_linsys_create(1, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(1, &s, &err), &err);
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, m, &err);
   fr_linsys_add(s, FR_MAT_K, -1, 0, 0, k, &err);
   FR_CHECK_OK(fr_linsys_finalize(s, &err), &err);
@@ -43,7 +43,7 @@ FR_TEST(sdof_exact) {
 
 static fr_linsys *quarter_car(double ms, double mu, double ks, double kt, fr_error *err) {
   fr_linsys *s = NULL;
-  if (fr_linsys_create(2, &s, err)) return NULL;
+  if (fr_linsys_new(2, &s, err)) return NULL;
   double t[2] = {1.0, -1.0};
   int dofs[2] = {0, 1};
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, ms, err);
@@ -90,7 +90,7 @@ FR_TEST(two_dof_quarter_car_exact) {
 FR_TEST(two_dof_coupled_mass_exact) {
   fr_error err = {0};
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(2, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(2, &s, &err), &err);
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, 2.0, &err);
   fr_linsys_add(s, FR_MAT_M, -1, 0, 1, 0.5, &err);
   fr_linsys_add(s, FR_MAT_M, -1, 1, 1, 1.0, &err);
@@ -122,7 +122,7 @@ FR_TEST(free_chain_rigid_mode) {
   int n = 12;
   double m = 3.0, k = 5000.0;
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(n, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(n, &s, &err), &err);
   for (int i = 0; i < n; i++) fr_linsys_add(s, FR_MAT_M, -1, i, i, m, &err);
   for (int i = 0; i + 1 < n; i++) {
     int d[2] = {i, i + 1};
@@ -158,7 +158,7 @@ FR_TEST(m_orthonormal) {
   fr_error err = {0};
   int n = 150;
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(n, &s, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(n, &s, &err), &err);
   for (int i = 0; i < n; i++) {
     fr_linsys_add(s, FR_MAT_K, -1, i, i, 10.0 + urand(), &err);
     fr_linsys_add(s, FR_MAT_M, -1, i, i, 4.0 + urand(), &err);
@@ -222,7 +222,7 @@ FR_TEST(bad_arguments) {
   fr_modes_free(NULL);
   /* singular mass matrix: named */
   fr_linsys *z = NULL;
-  FR_CHECK_OK(fr_linsys_create(2, &z, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(2, &z, &err), &err);
   fr_linsys_add(z, FR_MAT_M, -1, 0, 0, 1.0, &err);
   fr_linsys_add(z, FR_MAT_K, -1, 0, 0, 1.0, &err);
   fr_linsys_add(z, FR_MAT_K, -1, 1, 1, 1.0, &err);
@@ -240,7 +240,7 @@ FR_TEST(bad_arguments) {
   /* a chain of 8 masses with a massless connector DOF in the middle: Lanczos
    * (mode 3 accepts a semi-definite M) gives the chain's modes with the
    * connector condensed: two springs k in series through it are one k/2 */
-  FR_CHECK_OK(fr_linsys_create(9, &z, &err), &err);
+  FR_CHECK_OK(fr_linsys_new(9, &z, &err), &err);
   int idx[9] = {0, 1, 2, 3, 8, 4, 5, 6, 7}; /* chain order; DOF 8 is the massless connector */
   for (int i = 0; i < 8; i++) fr_linsys_add(z, FR_MAT_M, -1, i, i, 2.0, &err);
   for (int i = 0; i + 1 < 9; i++) {

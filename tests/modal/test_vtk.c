@@ -11,7 +11,7 @@
  * must not appear in the file. */
 static fr_linsys *grid(fr_error *err) {
   fr_linsys *s = NULL;
-  if (fr_linsys_create(9, &s, err)) return NULL;
+  if (fr_linsys_new(9, &s, err)) return NULL;
   double t[2] = {1, -1};
   for (int i = 0; i < 8; i++) {
     char name[8];

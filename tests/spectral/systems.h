@@ -11,7 +11,7 @@
 static inline fr_linsys *sys_sdof(double m, double k, double c) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  if (fr_linsys_create(1, &s, &e)) return NULL;
+  if (fr_linsys_new(1, &s, &e)) return NULL;
   int d = 0;
   double one = 1.0;
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, m, &e);
@@ -32,7 +32,7 @@ static inline fr_linsys *sys_sdof2(double m, double k, double c, double L, fr_tr
                                    fr_track t2) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  if (fr_linsys_create(1, &s, &e)) return NULL;
+  if (fr_linsys_new(1, &s, &e)) return NULL;
   int d = 0;
   double one = 1.0;
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, m, &e);
@@ -53,7 +53,7 @@ static inline fr_linsys *sys_quarter(double ms, double mu, double ks, double cs,
                                      double ct) {
   fr_error e = {0};
   fr_linsys *s = NULL;
-  if (fr_linsys_create(2, &s, &e)) return NULL;
+  if (fr_linsys_new(2, &s, &e)) return NULL;
   int dofs[2] = {0, 1};
   double t[2] = {1.0, -1.0}, one = 1.0;
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, ms, &e);
@@ -81,7 +81,7 @@ static inline fr_linsys *sys_fullcar(double ks, double cs, double kt, double ct)
   fr_error e = {0};
   fr_linsys *s = NULL;
   const double mb = 1400, Iy = 2100, Ix = 500, mw = 45, Lw = 2.7, xc = 1.2, b = 0.75;
-  if (fr_linsys_create(7, &s, &e)) return NULL;
+  if (fr_linsys_new(7, &s, &e)) return NULL;
   fr_linsys_add(s, FR_MAT_M, -1, 0, 0, mb, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 1, 1, Iy, &e);
   fr_linsys_add(s, FR_MAT_M, -1, 2, 2, Ix, &e);

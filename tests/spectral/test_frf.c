@@ -22,7 +22,7 @@ static void sdof_case(int dense_max) {
   FR_CHECK(s != NULL);
   fr_frf_options o = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, dense_max};
   fr_frf *f = NULL;
-  FR_CHECK_OK(fr_frf_create(s, &o, &f, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &o, &f, &e), &e);
   FR_CHECK_INT(fr_frf_ninputs(f), 1);
   FR_CHECK_INT(fr_frf_noutputs(f), 3);
   double h[6];
@@ -51,7 +51,7 @@ static void quarter_case(int dense_max) {
   FR_CHECK(s != NULL);
   fr_frf_options o = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, dense_max};
   fr_frf *f = NULL;
-  FR_CHECK_OK(fr_frf_create(s, &o, &f, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &o, &f, &e), &e);
   double h[6];
   for (int j = 0; j < NW; j++) {
     double w = W[j];
@@ -80,8 +80,8 @@ FR_TEST(fullcar_dense_equals_sparse) {
   fr_frf_options od = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, 0};
   fr_frf_options os = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, -1};
   fr_frf *fd = NULL, *fs = NULL;
-  FR_CHECK_OK(fr_frf_create(s, &od, &fd, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &os, &fs, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &od, &fd, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &os, &fs, &e), &e);
   double hd[24], hs[24];
   for (int j = 0; j < NW; j++) {
     FR_CHECK_OK(fr_frf_eval(fd, W[j], hd, NULL, &e), &e);
@@ -98,7 +98,7 @@ FR_TEST(frf_bad_arguments) {
   fr_error e = {0};
   fr_linsys *s = sys_sdof(1, 1, 0);
   fr_frf *f = NULL;
-  FR_CHECK_OK(fr_frf_create(s, NULL, &f, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, NULL, &f, &e), &e);
   double h[6];
   FR_CHECK_INT(fr_frf_eval(f, -1.0, h, NULL, &e), FR_EINVAL);
   FR_CHECK_STR(e.message, "frf: frequency -1 rad/s (must be finite and >= 0)");
@@ -106,7 +106,7 @@ FR_TEST(frf_bad_arguments) {
   FR_CHECK_INT(fr_frf_eval(f, 1.0, h, NULL, &e), FR_ESINGULAR);
   fr_frf_options om = {FR_FRF_MODAL, NULL, FR_MODAL_DAMPING_COUPLED, 0};
   fr_frf *g = NULL;
-  FR_CHECK_INT(fr_frf_create(s, &om, &g, &e), FR_EINVAL);
+  FR_CHECK_INT(fr_frf_new(s, &om, &g, &e), FR_EINVAL);
   FR_CHECK(g == NULL);
   FR_CHECK_STR(e.message, "frf: modal method without modes");
   fr_frf_free(f);

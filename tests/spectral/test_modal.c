@@ -51,9 +51,9 @@ FR_TEST(direct_equals_modal_proportional) {
   fr_frf_options od = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, 0};
   fr_frf_options oc = {FR_FRF_MODAL, m, FR_MODAL_DAMPING_CLASSICAL, 0};
   fr_frf_options ok = {FR_FRF_MODAL, m, FR_MODAL_DAMPING_COUPLED, 0};
-  FR_CHECK_OK(fr_frf_create(s, &od, &fd, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &oc, &fc, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &ok, &fk, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &od, &fd, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &oc, &fc, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &ok, &fk, &e), &e);
   FR_CHECK_INT(fr_frf_nmodes(fc), 7);
   double dc = max_rel_diff(fd, fc, 12), dk = max_rel_diff(fd, fk, 12);
   FR_CHECK_MSG(dc < 1e-6, "classical vs direct %g", dc);
@@ -75,9 +75,9 @@ FR_TEST(coupled_complete_basis_is_exact) {
   fr_frf_options od = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, 0};
   fr_frf_options oc = {FR_FRF_MODAL, m, FR_MODAL_DAMPING_CLASSICAL, 0};
   fr_frf_options ok = {FR_FRF_MODAL, m, FR_MODAL_DAMPING_COUPLED, 0};
-  FR_CHECK_OK(fr_frf_create(s, &od, &fd, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &oc, &fc, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &ok, &fk, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &od, &fd, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &oc, &fc, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &ok, &fk, &e), &e);
   double dc = max_rel_diff(fd, fc, 12), dk = max_rel_diff(fd, fk, 12);
   FR_CHECK_MSG(dk < 1e-9, "coupled vs direct %g", dk);
   FR_CHECK_MSG(dc > 1e-3, "classical should differ for non-proportional damping: %g", dc);
@@ -192,7 +192,7 @@ FR_TEST(coupled_large_basis_is_exact) {
   enum { N = 90 };
   fr_error e = {0};
   fr_linsys *s = NULL;
-  FR_CHECK_OK(fr_linsys_create(N, &s, &e), &e);
+  FR_CHECK_OK(fr_linsys_new(N, &s, &e), &e);
   for (int j = 0; j < N; j++) {
     fr_linsys_add(s, FR_MAT_M, -1, j, j, 10.0 + j % 7, &e);
     if (j + 1 < N) {
@@ -214,8 +214,8 @@ FR_TEST(coupled_large_basis_is_exact) {
   fr_frf *fd = NULL, *fk = NULL;
   fr_frf_options od = {FR_FRF_DIRECT, NULL, FR_MODAL_DAMPING_COUPLED, -1};
   fr_frf_options ok = {FR_FRF_MODAL, m, FR_MODAL_DAMPING_COUPLED, 0};
-  FR_CHECK_OK(fr_frf_create(s, &od, &fd, &e), &e);
-  FR_CHECK_OK(fr_frf_create(s, &ok, &fk, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &od, &fd, &e), &e);
+  FR_CHECK_OK(fr_frf_new(s, &ok, &fk, &e), &e);
   /* The chain's far-end response spans many decades, so compare against the
    * largest FRF entry at each frequency (round-off in the modes shows up at
    * ~1e-5 relative in entries a millionth of that). */

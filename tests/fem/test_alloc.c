@@ -1,42 +1,23 @@
 /* Allocation failure at every allocation of fr_fem_build and fr_fem_static:
- * each must return FR_ENOMEM (or succeed) without leaking or crashing
- * (leaks show under the sanitizer build). */
+ * each must return FR_ENOMEM (or succeed) without leaking a block or crashing
+ * (tests/alloc_fail.h counts the live blocks). */
 #include <stdio.h>
 
+#include "alloc_fail.h"
 #include "fem_test_util.h"
 #include "grillage.h"
 #include "harness.h"
 
-static long fail_at, count;
-
-static void *t_malloc(size_t n, void *u) {
-  (void)u;
-  if (count++ == fail_at) return NULL;
-  return malloc(n);
-}
-static void *t_realloc(void *p, size_t n, void *u) {
-  (void)u;
-  if (count++ == fail_at) return NULL;
-  return realloc(p, n);
-}
-static void t_free(void *p, void *u) {
-  (void)u;
-  free(p);
-}
-
 FR_TEST(build_and_static_under_allocation_failure) {
   fr_model *m = grillage(1);
-  fr_allocator a = {t_malloc, t_realloc, t_free, NULL};
   int ok_build = 0, ok_static = 0, bad = 0;
-  for (fail_at = 0; fail_at < 100000 && !(ok_build && ok_static); fail_at++) {
-    count = 0;
-    fr_set_allocator(&a);
+  for (long fail_at = 1; fail_at < 100000 && !(ok_build && ok_static); fail_at++) {
+    fr_test_alloc_hook(fail_at);
     fr_error err = {0};
     fr_linsys *sys = NULL;
     fr_static *st = NULL;
     int rb = ok_build ? 0 : fr_fem_build(m, 0, NULL, &sys, &err);
     int rs = ok_build ? fr_fem_static(m, 0, NULL, &st, &err) : -1;
-    fr_set_allocator(NULL);
     if (!ok_build) {
       if (rb == 0) ok_build = 1;
       else if (rb != FR_ENOMEM || sys) bad++;
@@ -49,6 +30,11 @@ FR_TEST(build_and_static_under_allocation_failure) {
     }
     fr_linsys_free(sys);
     fr_static_free(st);
+    fr_test_alloc_unhook();
+    if (fr_test_alloc.live != 0) {
+      bad++;
+      printf("  allocation %ld failing: %ld blocks leaked\n", fail_at, fr_test_alloc.live);
+    }
   }
   FR_CHECK(ok_build);
   FR_CHECK(ok_static);

@@ -1,29 +1,11 @@
-/* road: every allocation failure is reported as FR_ENOMEM (never a crash or a
- * half-built object): each call is repeated with the n-th allocation failing,
- * n = 0, 1, 2, ... until it succeeds. ASan (sanitizer build) catches leaks. */
+/* road: every allocation failure is reported as FR_ENOMEM (never a crash, a
+ * half-built object or a leaked block): each call is repeated with the n-th
+ * allocation failing, n = 1, 2, ... until it succeeds (tests/alloc_fail.h). */
 #include <stdlib.h>
 
+#include "alloc_fail.h"
 #include "flexride/road.h"
 #include "harness.h"
-
-static long budget = -1; /* allocations left before failing; -1 = unlimited */
-
-static void *t_malloc(size_t n, void *u) {
-  (void)u;
-  if (budget == 0) return NULL;
-  if (budget > 0) budget--;
-  return malloc(n);
-}
-static void *t_realloc(void *p, size_t n, void *u) {
-  (void)u;
-  if (budget == 0) return NULL;
-  if (budget > 0) budget--;
-  return realloc(p, n);
-}
-static void t_free(void *p, void *u) {
-  (void)u;
-  free(p);
-}
 
 typedef int (*op_fn)(void);
 
@@ -73,15 +55,14 @@ static int op_analyze(void) {
 FR_TEST(every_allocation_failure_is_enomem) {
   op_fn ops[] = {op_parse_measured, op_parse_table, op_synth, op_analyze};
   const char *names[] = {"parse measured", "parse table", "synthesis", "analysis"};
-  fr_allocator al = {t_malloc, t_realloc, t_free, NULL};
   for (int k = 0; k < 4; k++) {
     int ok = 0;
-    for (long n = 0; n < 500 && !ok; n++) {
-      fr_set_allocator(&al);
-      budget = n;
+    for (long n = 1; n < 500 && !ok; n++) {
+      fr_test_alloc_hook(n);
       int rc = ops[k]();
-      budget = -1;
-      fr_set_allocator(NULL);
+      fr_test_alloc_unhook();
+      FR_CHECK_MSG(fr_test_alloc.live == 0, "%s with allocation %ld failing: %ld blocks leaked",
+                   names[k], n, fr_test_alloc.live);
       if (rc == 0)
         ok = 1;
       else

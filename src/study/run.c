@@ -386,32 +386,31 @@ static void drain(runner *R, int blocking) {
   }
 }
 
-/* MPI_Bcast that waits by polling with short sleeps: the blocking call spins
- * a core while rank 0 creates the store or finishes its last cases, and on a
- * machine with as many cores as ranks that core is a rank's. */
-static void gentle_bcast(void *buf, int count, MPI_Datatype type, MPI_Comm comm) {
-  MPI_Request rq;
-  MPI_Ibcast(buf, count, type, 0, comm, &rq);
+/* Wait for a request by polling with short sleeps: a blocking collective
+ * spins a core while rank 0 creates the store or finishes its last cases, and
+ * on a machine with as many cores as ranks that core is a rank's. */
+static void wait_gently(MPI_Request *rq) {
   for (;;) {
     int done = 0;
-    MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
+    MPI_Test(rq, &done, MPI_STATUS_IGNORE);
     if (done) return;
     struct timespec ts = {0, 2000000};
     nanosleep(&ts, NULL);
   }
 }
 
-/* MPI_Barrier that waits by polling with short sleeps (see gentle_bcast). */
+/* MPI_Bcast from rank 0 that waits gently. */
+static void gentle_bcast(void *buf, int count, MPI_Datatype type, MPI_Comm comm) {
+  MPI_Request rq;
+  MPI_Ibcast(buf, count, type, 0, comm, &rq);
+  wait_gently(&rq);
+}
+
+/* MPI_Barrier that waits the same way. */
 static void gentle_barrier(MPI_Comm comm) {
   MPI_Request rq;
   MPI_Ibarrier(comm, &rq);
-  for (;;) {
-    int done = 0;
-    MPI_Test(&rq, &done, MPI_STATUS_IGNORE);
-    if (done) return;
-    struct timespec ts = {0, 2000000};
-    nanosleep(&ts, NULL);
-  }
+  wait_gently(&rq);
 }
 
 static int worker_told_to_stop(MPI_Comm comm) {

@@ -9,6 +9,7 @@
 #include "flexride/model.h"
 #include "flexride/road.h"
 #include "harness.h"
+#include "load_system.h"
 
 /* Every metric of every observation equal bit for bit: a's profiles
  * [a0, a0 + n) against b's [b0, b0 + n). */
@@ -21,16 +22,6 @@ static int same_values(const fr_sim *a, int a0, const fr_sim *b, int b0, int n) 
       if (memcmp(x + a0, y + b0, (size_t)n * sizeof(double))) return 0;
     }
   return 1;
-}
-
-static fr_linsys *load(const char *path, int load_case) {
-  fr_error e = {0};
-  fr_model *m = NULL;
-  FR_CHECK_OK(fr_model_load(path, &m, &e), &e);
-  fr_linsys *s = NULL;
-  if (m) FR_CHECK_OK(fr_fem_build(m, load_case, NULL, &s, &e), &e);
-  fr_model_free(m);
-  return s;
 }
 
 /* fr_sim_run over 12 profiles from index 3 against one plan run on [3, 8) and [8, 15). */
@@ -73,7 +64,7 @@ static void pieces_equal_whole(fr_linsys *s, fr_dyn_method method) {
 }
 
 FR_TEST(plan_pieces_equal_whole_run_modal_bus) {
-  fr_linsys *s = load("examples/urban-bus.yaml", 1);
+  fr_linsys *s = fr_test_load_system("examples/urban-bus.yaml", 1);
   if (s) pieces_equal_whole(s, FR_DYN_MODAL);
   fr_linsys_free(s);
 }
@@ -81,7 +72,7 @@ FR_TEST(plan_pieces_equal_whole_run_modal_bus) {
 FR_TEST(plan_pieces_equal_whole_run_newmark_quarter_car) {
   /* Newmark steps 8 roads together (fr_dyn_run_batch): pieces of 5 and 7
    * fill the blocks differently, and still give the same numbers. */
-  fr_linsys *s = load("examples/quarter-car.yaml", -1);
+  fr_linsys *s = fr_test_load_system("examples/quarter-car.yaml", -1);
   if (s) pieces_equal_whole(s, FR_DYN_NEWMARK);
   fr_linsys_free(s);
 }
@@ -116,7 +107,7 @@ static void *run_job(void *arg) {
 }
 
 FR_TEST(plans_in_threads_equal_serial) {
-  fr_linsys *s = load("examples/urban-bus.yaml", 0);
+  fr_linsys *s = fr_test_load_system("examples/urban-bus.yaml", 0);
   if (!s) return;
   job serial[2] = {{s, "good", 50, NULL, 0}, {s, "iso:C", 90, NULL, 0}};
   job threaded[2] = {serial[0], serial[1]};
@@ -136,7 +127,7 @@ FR_TEST(plans_in_threads_equal_serial) {
 }
 
 FR_TEST(plan_bad_arguments) {
-  fr_linsys *s = load("examples/quarter-car.yaml", -1);
+  fr_linsys *s = fr_test_load_system("examples/quarter-car.yaml", -1);
   if (!s) return;
   fr_error e = {0};
   fr_road *road = NULL, *measured = NULL;
@@ -177,7 +168,7 @@ FR_TEST(plan_bad_arguments) {
  * one load case do: the same ensemble as each plan solving its own, to the
  * Lanczos tolerance; and the cut-off query says how far the modes must reach. */
 FR_TEST(shared_modes_equal_own_solve) {
-  fr_linsys *s = load("examples/urban-bus.yaml", 1);
+  fr_linsys *s = fr_test_load_system("examples/urban-bus.yaml", 1);
   if (!s) return;
   fr_error e = {0};
   fr_road *road = NULL;
@@ -233,13 +224,13 @@ FR_TEST(shared_modes_equal_own_solve) {
     FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
     FR_CHECK(strstr(e.message, "not above the cut-off") != NULL);
   }
-  fr_linsys *qc = load("examples/quarter-car.yaml", -1);
+  fr_linsys *qc = fr_test_load_system("examples/quarter-car.yaml", -1);
   if (qc) FR_CHECK_OK(fr_modal_solve_to(qc, 100.0, &other, &e), &e);
   o.modes = other;
   FR_CHECK(fr_sim_run(s, road, &o, &bad, &e) == FR_EINPUT && !bad);
   FR_CHECK(strstr(e.message, "the modes given have 2 DOFs, the system has 516") != NULL);
   /* The modes of another load case: the same DOFs, other masses. */
-  fr_linsys *empty = load("examples/urban-bus.yaml", 0);
+  fr_linsys *empty = fr_test_load_system("examples/urban-bus.yaml", 0);
   fr_modes *theirs = NULL;
   if (empty) FR_CHECK_OK(fr_modal_solve_to(empty, fmax, &theirs, &e), &e);
   o.modes = theirs;

@@ -8,16 +8,7 @@
 #include "flexride/modal.h"
 #include "flexride/model.h"
 #include "harness.h"
-
-static fr_linsys *load(const char *path, int load_case) {
-  fr_error e = {0};
-  fr_model *m = NULL;
-  FR_CHECK_OK(fr_model_load(path, &m, &e), &e);
-  fr_linsys *s = NULL;
-  if (m) FR_CHECK_OK(fr_fem_build(m, load_case, NULL, &s, &e), &e);
-  fr_model_free(m);
-  return s;
-}
+#include "load_system.h"
 
 static int count_below(const fr_modes *m, double f) {
   int k = 0;
@@ -26,7 +17,7 @@ static int count_below(const fr_modes *m, double f) {
 }
 
 FR_TEST(bus_modes_to_frequency_match_dense) {
-  fr_linsys *s = load("examples/urban-bus.yaml", 1);
+  fr_linsys *s = fr_test_load_system("examples/urban-bus.yaml", 1);
   if (!s) return;
   fr_error e = {0};
   fr_modes *all = NULL;
@@ -57,7 +48,7 @@ FR_TEST(bus_modes_to_frequency_match_dense) {
 }
 
 FR_TEST(small_system_all_modes_and_bad_arguments) {
-  fr_linsys *s = load("examples/quarter-car.yaml", -1);
+  fr_linsys *s = fr_test_load_system("examples/quarter-car.yaml", -1);
   if (!s) return;
   fr_error e = {0};
   fr_modes *m = NULL;

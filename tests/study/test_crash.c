@@ -195,20 +195,35 @@ FR_TEST(max_profiles_hook_then_resume) {
   resume_and_compare(path, db, dir, ref, total, 32);
 }
 
-FR_TEST(changed_study_file_is_refused) {
-  char dir[1024], path[1200], db[1200];
-  make_study(dir, sizeof dir, "crash-changed", path, sizeof path);
+/* A store of the study `name` stopped after its first 8 profiles (the test hook):
+ * the study loaded from path (NULL on failure), the store at db. */
+static fr_study *partial_store(const char *name, const char *dbname, char *dir, size_t dn,
+                               char *path, size_t pn, char *db, size_t dbn) {
+  make_study(dir, dn, name, path, pn);
   fr_error err = {0};
   fr_study *st = NULL;
   FR_CHECK_OK(fr_study_load(path, &st, &err), &err);
-  if (!st) return;
-  snprintf(db, sizeof db, "%s/c.db", dir);
+  if (!st) return NULL;
+  snprintf(db, dbn, "%s/%s", dir, dbname);
   fr_study_run_options o;
   fr_study_run_options_init(&o);
   o.db_path = db;
   o.max_profiles = 8;
   fr_study_run_result res;
   FR_CHECK_OK(fr_study_run(st, &o, &res, &err), &err);
+  return st;
+}
+
+FR_TEST(changed_study_file_is_refused) {
+  char dir[1024], path[1200], db[1200];
+  fr_study *st = partial_store("crash-changed", "c.db", dir, sizeof dir, path, sizeof path, db,
+                               sizeof db);
+  if (!st) return;
+  fr_error err = {0};
+  fr_study_run_options o;
+  fr_study_run_options_init(&o);
+  o.db_path = db;
+  fr_study_run_result res;
   fr_study_free(st);
   st = NULL;
   /* The same file with another seed: another study. */
@@ -240,18 +255,14 @@ FR_TEST(changed_study_file_is_refused) {
  * not resumed unless asked; asked, it finishes. */
 FR_TEST(other_build_is_refused_unless_allowed) {
   char dir[1024], path[1200], db[1200];
-  make_study(dir, sizeof dir, "crash-build", path, sizeof path);
-  fr_error err = {0};
-  fr_study *st = NULL;
-  FR_CHECK_OK(fr_study_load(path, &st, &err), &err);
+  fr_study *st = partial_store("crash-build", "b.db", dir, sizeof dir, path, sizeof path, db,
+                               sizeof db);
   if (!st) return;
-  snprintf(db, sizeof db, "%s/b.db", dir);
+  fr_error err = {0};
   fr_study_run_options o;
   fr_study_run_options_init(&o);
   o.db_path = db;
-  o.max_profiles = 8;
   fr_study_run_result res;
-  FR_CHECK_OK(fr_study_run(st, &o, &res, &err), &err);
   /* The store records this build: version, features, BLAS, LAPACK. */
   sqlite3 *h = NULL;
   FR_CHECK(sqlite3_open(db, &h) == SQLITE_OK);

@@ -151,3 +151,30 @@ int fr_cli_load_model(const char *command, const char *path, const char *load_ca
   *model = NULL;
   return rc;
 }
+
+static volatile sig_atomic_t g_stop_requested;
+static struct sigaction g_old_int, g_old_term;
+
+static void on_stop_signal(int sig) {
+  g_stop_requested = 1;
+  /* A second signal kills at once. */
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = SIG_DFL;
+  sigaction(sig, &sa, NULL);
+}
+
+volatile sig_atomic_t *fr_cli_catch_stop(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop_signal;
+  g_stop_requested = 0;
+  sigaction(SIGINT, &sa, &g_old_int);
+  sigaction(SIGTERM, &sa, &g_old_term);
+  return &g_stop_requested;
+}
+
+void fr_cli_release_stop(void) {
+  sigaction(SIGINT, &g_old_int, NULL);
+  sigaction(SIGTERM, &g_old_term, NULL);
+}

@@ -51,6 +51,15 @@ struct fr_model;
 int fr_cli_load_model(const char *command, const char *path, const char *load_case,
                       struct fr_model **model, int *lc);
 
+/* Ctrl-C / SIGTERM during a long run: fr_cli_catch_stop() installs a handler
+ * for both and returns the flag it sets (give it to the library's `stop`
+ * option: no new profile or batch starts, the run ends with FR_EINTERRUPT or
+ * as interrupted, the command exits 130); a second signal kills at once.
+ * fr_cli_release_stop() puts the previous handlers back. */
+#include <signal.h>
+volatile sig_atomic_t *fr_cli_catch_stop(void);
+void fr_cli_release_stop(void);
+
 /* Print "flexride: message" for a library error and return the exit status
  * it maps to (FR_EINPUT -> 2, others -> 1). */
 int fr_cli_fail(const fr_error *err);

@@ -15,18 +15,6 @@
 #include "flexride/road.h"
 #include "flexride/spectral.h"
 
-/* Ctrl-C / SIGTERM during the run: stop starting profiles, then exit 130. */
-static volatile sig_atomic_t stop_requested = 0;
-
-static void on_signal(int sig) {
-  stop_requested = 1;
-  /* A second Ctrl-C kills at once. */
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = SIG_DFL;
-  sigaction(sig, &sa, NULL);
-}
-
 /* Monte Carlo mean of squares of a per-profile metric with its 95 % interval,
  * returned as r.m.s. values sqrt(mean), sqrt(lo), sqrt(hi). */
 static void ms_interval(const double *v, int n, double *rms, double *lo, double *hi) {
@@ -459,16 +447,10 @@ int fr_cmd_simulate(int argc, char **argv) {
   fr_road *road = NULL;
   fr_sim *sim = NULL;
   fr_spectral *sp = NULL;
-  struct sigaction sa, old_int, old_term;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  so.stop = &stop_requested;
+  so.stop = fr_cli_catch_stop();
   int sim_rc = fr_fem_build(m, lc, NULL, &sys, &err) || fr_road_parse(road_spec, &road, &err) ||
                fr_sim_run(sys, road, &so, &sim, &err);
-  sigaction(SIGINT, &old_int, NULL);
-  sigaction(SIGTERM, &old_term, NULL);
+  fr_cli_release_stop();
   if (sim_rc && err.code == FR_EINTERRUPT) {
     /* Nothing of a Monte Carlo run is kept: its statistics need every profile, and
      * outputs are only ever written complete. A study keeps finished profiles. */

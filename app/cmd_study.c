@@ -18,17 +18,6 @@
 #include "commands.h"
 #include "flexride/flexride.h"
 
-static volatile sig_atomic_t stop_requested = 0;
-
-static void on_signal(int sig) {
-  stop_requested = 1;
-  /* A second Ctrl-C kills at once. */
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = SIG_DFL;
-  sigaction(sig, &sa, NULL);
-}
-
 typedef struct progress_state {
   int tty;
   double last;
@@ -126,11 +115,7 @@ int fr_cmd_study(int argc, char **argv) {
     exit_code = rank == 0 ? fr_cli_fail(&err) : (rc == FR_EINPUT ? FR_EXIT_USAGE : FR_EXIT_FAILURE);
     goto out;
   }
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_signal;
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
+  volatile sig_atomic_t *stop = fr_cli_catch_stop();
 
   progress_state ps = {rank == 0 && !quiet && isatty(STDERR_FILENO), 0.0, 0};
   fr_study_run_options ro;
@@ -139,7 +124,7 @@ int fr_cmd_study(int argc, char **argv) {
   ro.resume = resume;
   ro.allow_other_build = other_build;
   ro.threads = (int)threads;
-  ro.stop = &stop_requested;
+  ro.stop = stop;
   ro.progress = on_progress;
   ro.progress_user = &ps;
   ro.use_mpi = mpi;
@@ -147,6 +132,7 @@ int fr_cmd_study(int argc, char **argv) {
   if (env_max) ro.max_profiles = strtoll(env_max, NULL, 10);
   fr_study_run_result res;
   rc = fr_study_run(st, &ro, &res, &err);
+  fr_cli_release_stop();
   if (ps.printed) fputc('\n', stderr);
   if (rc) {
     exit_code = rank == 0 ? fr_cli_fail(&err) : (rc == FR_EINPUT ? FR_EXIT_USAGE : FR_EXIT_FAILURE);

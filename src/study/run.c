@@ -60,6 +60,7 @@ typedef struct runner {
   int next;   /* one process: next position in order to hand out */
   fr_linsys **sys; /* per study load case */
   fr_modes **modes; /* per load case, modal method: shared by all its cases' plans */
+  double *cutoff_hz; /* per road x speed: the modal cut-off (0: not yet found) */
   fr__store *store; /* rank 0 */
   fr__case_state *states;
   fr_stats_acc *acc; /* [case * nobs + o]: the adaptive metric, profiles in order */
@@ -496,15 +497,21 @@ static int prepare_load_case(runner *R, int l, fr_error *err) {
     if (rc) return rc;
   }
   if (st->spectral || st->dyn_method != FR_DYN_MODAL || R->modes[l]) return FR_OK;
+  /* The cut-off of a case depends on its road and speed and, through the
+   * wheelbase, on the tyres' positions, which load cases (extra masses only)
+   * do not move: found once per road and speed (a synthesis plan each, ~2 ms)
+   * and kept for the other load cases. */
   double fmax = 0.0;
   for (int c = 0; c < R->ncases; c++) {
     if (case_load(st, c) != l) continue;
-    fr_sim_options o;
-    case_sim_options(R, c, 1, &o);
-    double f = 0.0;
-    int rc = fr_sim_mode_cutoff_hz(R->sys[l], st->roads[case_road(st, c)], &o, &f, err);
-    if (rc) return case_error(R, c, rc, err);
-    if (f > fmax) fmax = f;
+    double *f = &R->cutoff_hz[c % (st->nroads * st->nspeeds)];
+    if (*f == 0.0) {
+      fr_sim_options o;
+      case_sim_options(R, c, 1, &o);
+      int rc = fr_sim_mode_cutoff_hz(R->sys[l], st->roads[case_road(st, c)], &o, f, err);
+      if (rc) return case_error(R, c, rc, err);
+    }
+    if (*f > fmax) fmax = *f;
   }
   int rc = fr_modal_solve_to(R->sys[l], fmax, &R->modes[l], err);
   if (rc) {
@@ -713,6 +720,7 @@ static void runner_free(runner *R) {
   if (R->modes)
     for (int l = 0; l < R->st->nload; l++) fr_modes_free(R->modes[l]);
   fr__free((void *)R->modes);
+  fr__free(R->cutoff_hz);
   fr__free((void *)R->sys);
   fr__store_close(R->store);
   fr__free(R->states);
@@ -783,6 +791,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
                      sizeof *R.acc);
   R.sys = fr__calloc((size_t)st->nload, sizeof(fr_linsys *));
   R.modes = fr__calloc((size_t)st->nload, sizeof(fr_modes *));
+  R.cutoff_hz = fr__calloc((size_t)(st->nroads * st->nspeeds), sizeof(double));
   R.order = fr__calloc((size_t)(R.ncases > 0 ? R.ncases : 1), sizeof(int));
   int rbuf_ok = 1;
 #if FR_HAVE_MPI
@@ -793,7 +802,7 @@ int fr_study_run(const fr_study *st, const fr_study_run_options *opt_in,
     rbuf_ok = R.rbuf != NULL;
   }
 #endif
-  if (!R.states || !R.acc || !R.sys || !R.modes || !R.order || !rbuf_ok)
+  if (!R.states || !R.acc || !R.sys || !R.modes || !R.cutoff_hz || !R.order || !rbuf_ok)
     rc = fr_error_set(err, FR_ENOMEM, "out of memory");
 #if FR_HAVE_MPI
   if (R.nranks > 1) {
